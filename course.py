@@ -1,0 +1,78 @@
+#!/usr/bin/env python3
+"""Set up and run the course with nothing but Python 3.10+ and pip.
+
+    python3 course.py lab     # create .venv, install, open JupyterLab (localhost, token on)
+    python3 course.py test    # create .venv, install with test extras, run the whole test suite
+    python3 course.py strip   # remove outputs and widget state from notebooks/ (before committing)
+
+The virtual environment lives in ``.venv`` next to this file; it is created
+once and reused (re-installed when ``pyproject.toml`` changes).
+"""
+from __future__ import annotations
+
+import hashlib
+import os
+import subprocess
+import sys
+import venv
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent
+VENV = ROOT / ".venv"
+BIN = VENV / ("Scripts" if os.name == "nt" else "bin")
+PY = BIN / ("python.exe" if os.name == "nt" else "python")
+FIRST_NOTEBOOK = "notebooks/01-shape-representation.ipynb"
+
+
+def run(*cmd, **kw) -> int:
+    print("+", " ".join(map(str, cmd)), flush=True)
+    return subprocess.call([str(c) for c in cmd], cwd=ROOT, **kw)
+
+
+def ensure_env(extras: str) -> None:
+    """Create .venv and install geomlab (editable) with ``extras``, if not already current."""
+    if sys.version_info < (3, 10):
+        sys.exit(f"geomlab needs Python >= 3.10, this is {sys.version.split()[0]}")
+    if not PY.exists():
+        print(f"creating virtual environment in {VENV}", flush=True)
+        venv.EnvBuilder(with_pip=True).create(VENV)
+    stamp = VENV / f".installed-{extras or 'base'}"
+    digest = hashlib.sha256((ROOT / "pyproject.toml").read_bytes()).hexdigest()
+    if stamp.exists() and stamp.read_text() == digest:
+        return
+    spec = f".[{extras}]" if extras else "."
+    if run(PY, "-m", "pip", "install", "--disable-pip-version-check", "-q", "-e", spec) != 0:
+        sys.exit("pip install failed (see above)")
+    stamp.write_text(digest)
+
+
+def lab(args) -> int:
+    ensure_env("")
+    return run(PY, "-m", "jupyter", "lab", "--ServerApp.ip=127.0.0.1",
+               "--ServerApp.root_dir=" + str(ROOT), FIRST_NOTEBOOK, *args)
+
+
+def test(args) -> int:
+    ensure_env("test")
+    env = dict(os.environ, PYTHONHASHSEED="0", MPLBACKEND="Agg")
+    rc = run(PY, "-m", "pytest", "tests", *args, env=env)
+    rc_nb = run(PY, "-m", "pytest", "--nbval-lax", "-p", "no:cacheprovider", "notebooks", *args, env=env)
+    # pytest exit code 5 means "no tests collected": a failure for us
+    return rc or rc_nb
+
+
+def strip(args) -> int:
+    ensure_env("")
+    return run(PY, "-m", "geomlab.notebook_tools", "strip", *(args or ["notebooks"]))
+
+
+def main(argv) -> int:
+    cmds = {"lab": lab, "test": test, "strip": strip}
+    if not argv or argv[0] not in cmds:
+        print(__doc__)
+        return 2
+    return cmds[argv[0]](argv[1:])
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,217 @@
+"""Input validation shared by every public function of :mod:`geomlab`.
+
+Every public function calls one of these helpers on its array arguments
+before doing any work, so that bad input fails early with a ``ValueError``
+that names the argument, says what was wrong and what was expected:
+
+>>> import numpy as np
+>>> from geomlab._validate import check_mesh
+>>> V = np.zeros((3, 3)); F = np.array([[0, 1, 3]])
+>>> check_mesh(V, F)
+Traceback (most recent call last):
+    ...
+ValueError: F: vertex index 3 (face 0) is out of range; expected indices in [0, 3) for 3 vertices
+
+Conventions (used everywhere in geomlab)
+----------------------------------------
+* ``V`` : (n, 3) float64 array of vertex positions (C-contiguous copy if needed).
+* ``F`` : (m, 3) int64 array of triangles, counter-clockwise seen from outside.
+* Points / point clouds: (n, d) float64.
+* Vertex indices: Python ints or int64 arrays in ``[0, n)``.
+
+The helpers never modify their input; they return validated (possibly
+converted) arrays.
+"""
+from __future__ import annotations
+
+import numbers
+
+import numpy as np
+
+__all__ = [
+    "as_points",
+    "as_vertices",
+    "as_faces",
+    "check_mesh",
+    "as_index",
+    "as_indices",
+    "as_field",
+    "as_positive",
+    "as_nonnegative_int",
+    "as_choice",
+]
+
+
+def _describe(a) -> str:
+    a = np.asarray(a)
+    return f"array of shape {a.shape} and dtype {a.dtype}"
+
+
+def as_points(P, *, name: str = "P", dim: int | None = None, min_count: int = 1,
+              allow_empty: bool = False) -> np.ndarray:
+    """Validate an (n, d) array of finite float coordinates.
+
+    Parameters
+    ----------
+    P : array_like, (n, d)
+    name : str
+        Argument name used in error messages.
+    dim : int, optional
+        Required number of columns ``d`` (any if None).
+    min_count : int
+        Minimum number of rows.
+    allow_empty : bool
+        Accept ``n == 0``.
+
+    Returns
+    -------
+    P : (n, d) ndarray of float64, C-contiguous.
+    """
+    try:
+        A = np.asarray(P)
+    except Exception as exc:  # ragged lists etc.
+        raise ValueError(f"{name}: could not convert to an array ({exc}); "
+                         f"expected an (n, {dim or 'd'}) array of floats") from None
+    if A.dtype == object or not (np.issubdtype(A.dtype, np.number) or A.dtype == bool):
+        raise ValueError(f"{name}: expected a numeric (n, {dim or 'd'}) array, got {_describe(A)}")
+    if np.issubdtype(A.dtype, np.complexfloating):
+        raise ValueError(f"{name}: expected real coordinates, got complex dtype {A.dtype}")
+    if A.ndim != 2 or (dim is not None and A.shape[1] != dim):
+        want = f"(n, {dim})" if dim is not None else "(n, d)"
+        raise ValueError(f"{name}: expected an array of shape {want}, got shape {A.shape}")
+    if A.shape[0] == 0 and not allow_empty:
+        raise ValueError(f"{name}: is empty (shape {A.shape}); expected at least {max(min_count, 1)} row(s)")
+    if A.shape[0] < min_count and not (allow_empty and A.shape[0] == 0):
+        raise ValueError(f"{name}: has {A.shape[0]} row(s); expected at least {min_count}")
+    A = np.ascontiguousarray(A, dtype=np.float64)
+    if not np.all(np.isfinite(A)):
+        bad = np.argwhere(~np.isfinite(A))[0]
+        raise ValueError(f"{name}: contains NaN or inf (first at row {bad[0]}, column {bad[1]}); "
+                         "expected finite coordinates")
+    return A
+
+
+def as_vertices(V, *, name: str = "V", dim: int = 3) -> np.ndarray:
+    """Validate vertex positions: (n, dim) finite float64, n >= 1."""
+    return as_points(V, name=name, dim=dim)
+
+
+def as_faces(F, *, n_vertices: int | None = None, name: str = "F", allow_empty: bool = False,
+             degree: int = 3) -> np.ndarray:
+    """Validate a face array: (m, degree) int64, indices in ``[0, n_vertices)``.
+
+    A face that repeats a vertex (e.g. ``[0, 0, 1]``) is rejected: it is not a
+    triangle.  Float arrays are rejected even if integral, because they usually
+    mean that ``V`` and ``F`` were swapped.
+    """
+    try:
+        A = np.asarray(F)
+    except Exception as exc:
+        raise ValueError(f"{name}: could not convert to an array ({exc}); "
+                         f"expected an (m, {degree}) integer array") from None
+    if A.dtype == bool or not np.issubdtype(A.dtype, np.integer):
+        raise ValueError(f"{name}: expected an integer (m, {degree}) array of vertex indices, "
+                         f"got {_describe(A)}")
+    if A.ndim != 2 or A.shape[1] != degree:
+        raise ValueError(f"{name}: expected an array of shape (m, {degree}), got shape {A.shape}")
+    if A.shape[0] == 0 and not allow_empty:
+        raise ValueError(f"{name}: is empty (shape {A.shape}); expected at least one face")
+    A = np.ascontiguousarray(A, dtype=np.int64)
+    if A.size:
+        lo = A.min()
+        if lo < 0:
+            f = int(np.argwhere(A < 0)[0][0])
+            raise ValueError(f"{name}: negative vertex index {lo} (face {f}); expected indices >= 0")
+        if n_vertices is not None and A.max() >= n_vertices:
+            f, c = np.argwhere(A >= n_vertices)[0]
+            raise ValueError(f"{name}: vertex index {A[f, c]} (face {f}) is out of range; "
+                             f"expected indices in [0, {n_vertices}) for {n_vertices} vertices")
+        S = np.sort(A, axis=1)
+        rep = np.any(S[:, 1:] == S[:, :-1], axis=1)
+        if rep.any():
+            f = int(np.flatnonzero(rep)[0])
+            raise ValueError(f"{name}: face {f} = {A[f].tolist()} repeats a vertex; "
+                             f"expected {degree} distinct vertex indices per face")
+    return A
+
+
+def check_mesh(V, F, *, dim: int = 3) -> tuple[np.ndarray, np.ndarray]:
+    """Validate a triangle mesh ``(V, F)`` and return ``(V float64, F int64)``."""
+    V = as_vertices(V, dim=dim)
+    F = as_faces(F, n_vertices=V.shape[0])
+    return V, F
+
+
+def as_index(i, n: int, *, name: str = "index") -> int:
+    """Validate a single index into a range of length ``n``."""
+    if isinstance(i, (bool, np.bool_)) or not isinstance(i, (numbers.Integral, np.integer)):
+        raise ValueError(f"{name}: expected an integer index, got {i!r} ({type(i).__name__})")
+    i = int(i)
+    if not 0 <= i < n:
+        raise ValueError(f"{name}: {i} is out of range; expected an index in [0, {n})")
+    return i
+
+
+def as_indices(idx, n: int, *, name: str = "indices", allow_empty: bool = False) -> np.ndarray:
+    """Validate an array of indices into a range of length ``n``; returns int64 (k,)."""
+    A = np.atleast_1d(np.asarray(idx))
+    if A.dtype == bool and A.shape == (n,):
+        A = np.flatnonzero(A)
+    elif A.dtype == bool or not np.issubdtype(A.dtype, np.integer):
+        if A.size == 0:
+            A = A.astype(np.int64)
+        else:
+            raise ValueError(f"{name}: expected integer indices, got {_describe(A)}")
+    if A.ndim != 1:
+        raise ValueError(f"{name}: expected a 1-D array of indices, got shape {A.shape}")
+    if A.size == 0 and not allow_empty:
+        raise ValueError(f"{name}: is empty; expected at least one index")
+    if A.size and (A.min() < 0 or A.max() >= n):
+        bad = A[(A < 0) | (A >= n)][0]
+        raise ValueError(f"{name}: {bad} is out of range; expected indices in [0, {n})")
+    return A.astype(np.int64)
+
+
+def as_field(u, n: int, *, name: str = "u", allow_matrix: bool = False) -> np.ndarray:
+    """Validate a per-element scalar field of length ``n`` (or (n, k) if allowed)."""
+    A = np.asarray(u)
+    if A.dtype == object or not np.issubdtype(A.dtype, np.number):
+        raise ValueError(f"{name}: expected a numeric array of length {n}, got {_describe(A)}")
+    ok = A.ndim == 1 or (allow_matrix and A.ndim == 2)
+    if not ok or A.shape[0] != n:
+        want = f"({n},)" + (f" or ({n}, k)" if allow_matrix else "")
+        raise ValueError(f"{name}: expected shape {want}, got shape {A.shape}")
+    A = np.ascontiguousarray(A, dtype=np.float64)
+    if not np.all(np.isfinite(A)):
+        raise ValueError(f"{name}: contains NaN or inf at index {int(np.argwhere(~np.isfinite(A))[0][0])}; "
+                         "expected finite values")
+    return A
+
+
+def as_positive(x, *, name: str, allow_zero: bool = False) -> float:
+    """Validate a finite positive (or non-negative) real number."""
+    if isinstance(x, (bool, np.bool_)) or not isinstance(x, (numbers.Real, np.floating, np.integer)):
+        raise ValueError(f"{name}: expected a real number, got {x!r}")
+    x = float(x)
+    if not np.isfinite(x) or x < 0 or (x == 0 and not allow_zero):
+        want = "a finite number >= 0" if allow_zero else "a finite number > 0"
+        raise ValueError(f"{name}: got {x}; expected {want}")
+    return x
+
+
+def as_nonnegative_int(k, *, name: str, minimum: int = 0, maximum: int | None = None) -> int:
+    """Validate an integer in ``[minimum, maximum]``."""
+    if isinstance(k, (bool, np.bool_)) or not isinstance(k, (numbers.Integral, np.integer)):
+        raise ValueError(f"{name}: expected an integer, got {k!r} ({type(k).__name__})")
+    k = int(k)
+    if k < minimum or (maximum is not None and k > maximum):
+        hi = "" if maximum is None else f" and <= {maximum}"
+        raise ValueError(f"{name}: got {k}; expected an integer >= {minimum}{hi}")
+    return k
+
+
+def as_choice(value, choices, *, name: str):
+    """Validate that ``value`` is one of ``choices`` (strings)."""
+    if value not in choices:
+        raise ValueError(f"{name}: got {value!r}; expected one of {', '.join(map(repr, choices))}")
+    return value
