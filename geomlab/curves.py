@@ -31,7 +31,7 @@ from scipy import integrate, optimize
 from ._validate import as_points, as_positive
 
 __all__ = [
-    "Curve", "circle", "ellipse", "helix", "line", "parabola", "lemniscate", "cardioid",
+    "Curve", "circle", "ellipse", "helix", "line", "parabola", "lemniscate", "cardioid", "limacon",
     "speed", "arc_length", "arc_length_parameters", "reparametrize_by_arc_length",
     "unit_tangent", "unit_normal", "curvature", "curvature_normal", "osculating_circle",
     "secant_direction", "circle_through_points",
@@ -183,6 +183,16 @@ def cardioid(a: float = 1.0) -> Curve:
                  lambda t: a * _stack(-np.sin(t) + np.sin(2 * t), np.cos(t) - np.cos(2 * t)),
                  lambda t: a * _stack(-np.cos(t) + 2 * np.cos(2 * t), -np.sin(t) + 2 * np.sin(2 * t)),
                  "cardioid", True)
+
+
+def limacon(a: float = 1.0, b: float = 2.0) -> Curve:
+    r"""Limaçon :math:`r = a + b\cos t`; for b > a it has an inner loop (turning number 2)."""
+    a, b = as_positive(a, name="a"), as_positive(b, name="b")
+    return Curve(lambda t: _stack(a * np.cos(t) + 0.5 * b * (1 + np.cos(2 * t)), a * np.sin(t) + 0.5 * b * np.sin(2 * t)),
+                 (0.0, 2 * np.pi),
+                 lambda t: _stack(-a * np.sin(t) - b * np.sin(2 * t), a * np.cos(t) + b * np.cos(2 * t)),
+                 lambda t: _stack(-a * np.cos(t) - 2 * b * np.cos(2 * t), -a * np.sin(t) - 2 * b * np.sin(2 * t)),
+                 f"limaçon({a:g}, {b:g})", True)
 
 
 def speed(curve: Curve, t) -> np.ndarray:

@@ -109,3 +109,11 @@ def test_secant_tends_to_tangent():
 def test_bad_input(call, match):
     with pytest.raises(ValueError, match=match):
         call()
+
+
+def test_limacon_turning_number_two():
+    from geomlab.discrete_curves import inscribed_polygon, turning_number
+    assert turning_number(inscribed_polygon(C.limacon(1, 2), 400)) == 2
+    fd = C.Curve(C.limacon().position, (0, 2 * np.pi))
+    t = np.linspace(0.1, 6, 9)
+    np.testing.assert_allclose(C.curvature(fd, t), C.curvature(C.limacon(), t), rtol=1e-4)
