@@ -1,20 +1,37 @@
-"""Discrete differential geometry of triangle meshes (chapter 8).
+r"""Discrete differential geometry of triangle meshes (chapter 8).
 
 Per-face and per-vertex quantities computed from ``V`` (n, 3) and ``F`` (m, 3):
 areas, normals, angles, cotangents, vertex (dual-cell) areas.
+
+Chapter 8 adds vertex normals (uniform / area / angle weights), the
+enclosed volume (divergence theorem), the angle defect and the discrete
+Gaussian, mean and principal curvatures, and the dual cells drawn as segments.
 
 Degenerate triangles
 --------------------
 Zero-area faces never produce NaN or inf: their normal is the zero vector,
 their area 0, and cotangents are clamped to ``[-COT_CLAMP, COT_CLAMP]``
 (angles within about 1e-6 rad of 0 or pi).  Functions that must divide by
-an area say how they guard it.
+an area say how they guard it: :func:`gaussian_curvature` and
+:func:`mean_curvature` raise a ``ValueError`` naming the vertex when a
+vertex with non-zero curvature has a zero dual-cell area.
+
+Boundary
+--------
+A vertex is a boundary vertex iff it lies on an edge with a single face.
+:func:`angle_defect` uses :math:`\pi - \sum\theta` there (the discrete
+geodesic curvature of the boundary), so that
+:math:`\sum_i \mathrm{defect}_i = 2\pi\chi` holds for every manifold
+mesh, with or without boundary (discrete Gauss–Bonnet).  :func:`volume`
+needs a closed, consistently oriented mesh and raises otherwise.  Edges with
+more than two faces raise a ``ValueError`` wherever curvature or volume is
+computed.
 """
 from __future__ import annotations
 
 import numpy as np
 
-from ._validate import as_choice, check_mesh
+from ._validate import as_choice, as_faces, as_nonnegative_int, check_mesh
 
 __all__ = [
     "COT_CLAMP",
@@ -24,6 +41,14 @@ __all__ = [
     "cotangents",
     "vertex_areas",
     "surface_area",
+    "vertex_normals",
+    "volume",
+    "boundary_vertices",
+    "angle_defect",
+    "gaussian_curvature",
+    "mean_curvature",
+    "principal_curvatures",
+    "dual_cell_segments",
 ]
 
 #: Largest absolute cotangent returned by :func:`cotangents` (angle ~1e-6 rad).
@@ -209,3 +234,488 @@ def surface_area(V, F) -> float:
     1.0
     """
     return float(face_areas(V, F).sum())
+
+
+# ----------------------------------------------------------------------------- chapter 8 additions
+
+def _fast_corner_angles(V, F):
+    r"""Corner angles by Kahan's formula :math:`2\operatorname{atan2}(\|\hat a - \hat b\|, \|\hat a + \hat b\|)`.
+
+    Accurate for tiny and near-straight angles and about twice as fast as
+    :func:`corner_angles` (coordinate-major arrays); each face's angles sum to
+    pi even for degenerate faces (a zero-length edge splits pi as pi/2, pi/2, 0).
+    Returns (m, 3), ``theta[f, i]`` at vertex ``F[f, i]``.
+    """
+    Vt = np.ascontiguousarray(V.T)
+    X = [Vt[:, F[:, k]] for k in range(3)]                 # (3, m) corner positions
+    U = []
+    for k in range(3):                                     # unit edge vectors P[k+1] - P[k]
+        e = X[(k + 1) % 3] - X[k]
+        ln = np.sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2])
+        np.divide(e, ln, out=e, where=ln > 0)
+        U.append(e)
+    out = np.empty((F.shape[0], 3))
+    for k in range(3):                                     # corner k sees u_k and -u_{k-1}
+        s_ = U[k] + U[k - 1]
+        d_ = U[k] - U[k - 1]
+        out[:, k] = np.arctan2(np.sqrt(s_[0] * s_[0] + s_[1] * s_[1] + s_[2] * s_[2]),
+                               np.sqrt(d_[0] * d_[0] + d_[1] * d_[1] + d_[2] * d_[2]))
+    out *= 2.0
+    return out
+
+
+def _edge_keys(F, n):
+    """Sorted undirected edge keys ``lo * n + hi`` of all 3m half-edges."""
+    a = F.ravel()
+    b = F[:, [1, 2, 0]].ravel()
+    k = np.minimum(a, b) * n + np.maximum(a, b)
+    k.sort()
+    return k
+
+
+def _boundary_and_check(F, n, *, name="F"):
+    """Boolean (n,) mask of boundary vertices; raises on edges with more than two faces."""
+    k = _edge_keys(F, n)
+    if k.size >= 3:
+        bad = k[2:] == k[:-2]
+        if bad.any():
+            kk = np.unique(k[2:][bad])[:10]
+            raise ValueError(f"{name}: non-manifold edge(s) {np.stack([kk // n, kk % n], 1).tolist()} "
+                             "shared by more than two faces; expected a manifold mesh (<= 2 faces per edge)")
+    first = np.ones(k.size, dtype=bool)
+    first[1:] = k[1:] != k[:-1]
+    last = np.ones(k.size, dtype=bool)
+    last[:-1] = k[1:] != k[:-1]
+    single = k[first & last]
+    mask = np.zeros(n, dtype=bool)
+    mask[single // n] = True
+    mask[single % n] = True
+    return mask
+
+
+def boundary_vertices(V, F) -> np.ndarray:
+    """Boolean mask of the vertices that lie on a boundary edge (an edge with one face).
+
+    Parameters
+    ----------
+    V : (n, 3) ndarray of float
+    F : (m, 3) ndarray of int
+
+    Returns
+    -------
+    mask : (n,) ndarray of bool
+
+    Raises
+    ------
+    ValueError
+        Bad ``V``/``F``, or an edge shared by more than two faces.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> V = np.array([[0., 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [.5, .5, 0]])
+    >>> boundary_vertices(V, np.array([[0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]])).tolist()
+    [True, True, True, True, False]
+    """
+    V, F = check_mesh(V, F)
+    return _boundary_and_check(F, V.shape[0])
+
+
+def _accumulate(F, W, n):
+    """Sum per-corner vectors ``W`` (m, 3, 3) onto vertices: (n, 3)."""
+    idx = F.ravel()
+    W = W.reshape(-1, 3)
+    return np.stack([np.bincount(idx, weights=W[:, k], minlength=n) for k in range(3)], axis=1)
+
+
+def vertex_normals(V, F, *, weighting: str = "angle") -> np.ndarray:
+    r"""Unit vertex normals as weighted averages of the incident face normals (§8.3).
+
+    Parameters
+    ----------
+    V : (n, 3) ndarray of float
+    F : (m, 3) ndarray of int
+    weighting : {"angle", "area", "uniform"}
+        Weight :math:`\alpha_t` of face t at vertex v: the corner angle of t at
+        v (Thürmer & Wüthrich; the default, independent of how the
+        neighbourhood is triangulated), the face area (the notes' "area of the
+        portion of the averaging region", up to the constant 1/3 of the
+        barycentric cell), or 1.
+
+    Returns
+    -------
+    N : (n, 3) ndarray of float
+        :math:`n(v) = \sum_t \alpha_t n(t) / \|\sum_t \alpha_t n(t)\|`.  A vertex
+        without (non-degenerate) faces, or whose weighted sum cancels, gets the
+        zero vector (documented instead of NaN).
+
+    Raises
+    ------
+    ValueError
+        Bad ``V``/``F`` (shape, dtype, NaN, index out of range, repeated
+        vertex in a face) or an unknown ``weighting``.
+
+    References
+    ----------
+    G. Thürmer, C. A. Wüthrich, "Computing vertex normals from polygonal facets",
+    Journal of Graphics Tools 3(1), 1998.  Botsch et al., *Polygon Mesh Processing*, §3.2.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> V = np.array([[0., 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
+    >>> F = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    >>> (vertex_normals(V, F)[0] * np.sqrt(3)).round(6).tolist()
+    [-1.0, -1.0, -1.0]
+    """
+    V, F = check_mesh(V, F)
+    as_choice(weighting, ("angle", "area", "uniform"), name="weighting")
+    C = _face_cross(V, F)                              # 2 A_f n_f
+    if weighting == "area":
+        W = np.repeat(C[:, None, :], 3, axis=1)
+    else:
+        nrm = np.linalg.norm(C, axis=1, keepdims=True)
+        Nf = np.divide(C, nrm, out=np.zeros_like(C), where=nrm > 0)
+        if weighting == "uniform":
+            W = np.repeat(Nf[:, None, :], 3, axis=1)
+        else:
+            W = _fast_corner_angles(V, F)[:, :, None] * Nf[:, None, :]
+    S = _accumulate(F, W, V.shape[0])
+    nrm = np.linalg.norm(S, axis=1, keepdims=True)
+    tiny = 1e-300
+    return np.divide(S, nrm, out=np.zeros_like(S), where=nrm > tiny)
+
+
+def _require_closed_oriented(F, n, *, name="F"):
+    """Raise unless every edge has exactly two faces that traverse it in opposite directions."""
+    try:  # the shared topology module, if present
+        from .mesh import check_manifold
+        check_manifold(F, name=name)
+    except ImportError:
+        pass
+    boundary = _boundary_and_check(F, n, name=name)
+    if boundary.any():
+        b = np.flatnonzero(boundary)[:10].tolist()
+        raise ValueError(f"{name}: the mesh has a boundary (boundary vertices {b}); "
+                         "expected a closed (watertight) mesh to enclose a volume")
+    a = F.ravel()
+    b = F[:, [1, 2, 0]].ravel()
+    fwd = np.sort(a * n + b)
+    if fwd.size > 1 and np.any(fwd[1:] == fwd[:-1]):
+        k = fwd[1:][fwd[1:] == fwd[:-1]][0]
+        raise ValueError(f"{name}: edge ({k // n}, {k % n}) is traversed in the same direction by two faces; "
+                         "expected consistently oriented faces (see geomlab.mesh.orient)")
+
+
+def volume(V, F) -> float:
+    r"""Volume enclosed by a closed, consistently oriented triangle mesh (§8.4).
+
+    Parameters
+    ----------
+    V : (n, 3) ndarray of float
+    F : (m, 3) ndarray of int
+        Closed (every edge has two faces) and consistently oriented.
+
+    Returns
+    -------
+    vol : float
+        Signed volume: positive when the faces are counter-clockwise seen from
+        outside (outward normals), negative for inward orientation.
+        Independent of the origin.
+
+    Raises
+    ------
+    ValueError
+        Bad ``V``/``F``; a mesh with boundary, non-manifold edges or vertices,
+        or inconsistently oriented faces (the divergence theorem needs a
+        closed oriented surface).
+
+    Notes
+    -----
+    With :math:`\mathbf F(x) = x/3`, :math:`\nabla\cdot\mathbf F = 1` and the
+    divergence theorem gives
+    :math:`V_M = \frac13\sum_f x_f\cdot n_f A_f = \frac16\sum_f v_0\cdot(v_1\times v_2)`
+    (any point of face f has the same projection on :math:`n_f`).
+    The vertices are first centred at their mean to reduce cancellation.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> V = np.array([[0., 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
+    >>> F = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    >>> round(volume(V, F), 12)
+    0.166666666667
+    """
+    V, F = check_mesh(V, F)
+    _require_closed_oriented(F, V.shape[0])
+    P = V - V.mean(axis=0)
+    return float(np.einsum("ij,ij->", P[F[:, 0]], np.cross(P[F[:, 1]], P[F[:, 2]])) / 6.0)
+
+
+def angle_defect(V, F) -> np.ndarray:
+    r"""Angle defect at every vertex (§8.5, discrete Gaussian curvature integrated over the cell).
+
+    Parameters
+    ----------
+    V : (n, 3) ndarray of float
+    F : (m, 3) ndarray of int
+
+    Returns
+    -------
+    d : (n,) ndarray of float
+        Interior vertex: :math:`2\pi - \sum_j \theta_j`; boundary vertex:
+        :math:`\pi - \sum_j\theta_j` (the discrete geodesic curvature of the
+        boundary); unreferenced vertex: 0.  With these,
+        :math:`\sum_i d_i = 2\pi\chi(M)` (discrete Gauss–Bonnet) for every
+        manifold mesh.  For closed meshes only the first case occurs.
+
+    Raises
+    ------
+    ValueError
+        Bad ``V``/``F`` (shape, dtype, NaN, index out of range, repeated vertex)
+        or edges shared by more than two faces.
+
+    Notes
+    -----
+    Angles use Kahan's formula, accurate near 0 and pi; a degenerate face still
+    contributes exactly pi to the angle sum, so the total stays :math:`2\pi\chi`.
+
+    References
+    ----------
+    Meyer, Desbrun, Schröder, Barr, "Discrete Differential-Geometry Operators
+    for Triangulated 2-Manifolds", VisMath 2002.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> V = np.array([[0., 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
+    >>> F = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    >>> bool(np.isclose(angle_defect(V, F).sum(), 4 * np.pi))
+    True
+    """
+    V, F = check_mesh(V, F)
+    n = V.shape[0]
+    boundary = _boundary_and_check(F, n)
+    theta = _fast_corner_angles(V, F)
+    s = np.bincount(F.ravel(), weights=theta.ravel(), minlength=n)
+    used = np.bincount(F.ravel(), minlength=n) > 0
+    full = np.where(boundary, np.pi, 2.0 * np.pi)
+    return np.where(used, full - s, 0.0)
+
+
+def _safe_divide(num, den, what):
+    """num / den for den > 0; 0 where both vanish; ValueError where only den does."""
+    bad = (den <= 0) & (np.abs(num) > 0)
+    if bad.any():
+        i = int(np.flatnonzero(bad)[0])
+        raise ValueError(f"V, F: vertex {i} has zero dual-cell area (all its faces are degenerate) "
+                         f"but a non-zero {what}; expected non-degenerate triangles around every vertex")
+    return np.divide(num, den, out=np.zeros_like(num), where=den > 0)
+
+
+def gaussian_curvature(V, F, *, area: str = "mixed") -> np.ndarray:
+    r"""Discrete Gaussian curvature: angle defect divided by the vertex area (§8.5).
+
+    Parameters
+    ----------
+    V : (n, 3) ndarray of float
+    F : (m, 3) ndarray of int
+    area : {"mixed", "barycentric", "voronoi"}
+        Dual cell used to turn the integrated curvature into a pointwise one
+        (see :func:`vertex_areas`).
+
+    Returns
+    -------
+    K : (n,) ndarray of float
+        :math:`K_i = (2\pi - \sum_j\theta_j)/A_i`.  At boundary vertices the
+        defect is :math:`\pi - \sum\theta_j` (geodesic curvature, see
+        :func:`angle_defect`), which does **not** approximate K there; mask
+        them with :func:`boundary_vertices`.  Unreferenced vertices get 0.
+
+    Raises
+    ------
+    ValueError
+        Bad input, non-manifold edges, or a vertex with zero area but
+        non-zero defect (all incident faces degenerate) instead of inf.
+
+    Notes
+    -----
+    Gauss–Bonnet: :math:`\sum_i K_i A_i = 2\pi\chi`.  On the torus grid the
+    estimate converges to :math:`K = \cos v / (r(R + r\cos v))`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> V = np.array([[0., 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
+    >>> F = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    >>> bool(np.isclose(gaussian_curvature(V, F) @ vertex_areas(V, F), 4 * np.pi))
+    True
+    """
+    V, F = check_mesh(V, F)
+    as_choice(area, ("mixed", "barycentric", "voronoi"), name="area")
+    return _safe_divide(angle_defect(V, F), vertex_areas(V, F, kind=area), "angle defect")
+
+
+def mean_curvature(V, F, *, area: str = "mixed") -> np.ndarray:
+    r"""Discrete mean curvature from the cotangent Laplacian (§8.5, §9.8).
+
+    Parameters
+    ----------
+    V : (n, 3) ndarray of float
+    F : (m, 3) ndarray of int
+    area : {"mixed", "barycentric", "voronoi"}
+        Mass matrix / dual cell (see :func:`vertex_areas`).
+
+    Returns
+    -------
+    H : (n,) ndarray of float
+        :math:`|H_i| = \|(\mathbf L x)_i\|/2` with :math:`\mathbf L = M^{-1}L_w`,
+        signed by the angle-weighted vertex normal: positive where the surface
+        bends away from the outward normal (a sphere of radius r: 1/r).
+        At boundary vertices :math:`L x` contains the boundary term, so the
+        value is not the mean curvature there (mask with :func:`boundary_vertices`).
+        Unreferenced vertices get 0.
+
+    Raises
+    ------
+    ValueError
+        Bad input, non-manifold edges, or a vertex with zero area but a
+        non-zero Laplacian.
+
+    Notes
+    -----
+    :math:`\mathbf L x = -2H\mathbf n` (sign convention of geomlab), so
+    :math:`H = -\tfrac12 (\mathbf L x)_i\cdot n_i` up to the tangential
+    discretisation error; we use the norm and take the sign from the normal.
+
+    References
+    ----------
+    Meyer, Desbrun, Schröder, Barr, VisMath 2002;
+    Pinkall, Polthier, Experimental Mathematics 2(1), 1993.
+
+    Examples
+    --------
+    >>> from geomlab.surfaces import sphere, tessellate
+    >>> V, F = tessellate(sphere(2.0), 64, 32)
+    >>> bool(abs(np.median(mean_curvature(V, F)) - 0.5) < 1e-2)
+    True
+    """
+    from .laplacian import cotan_laplacian   # lazy: laplacian imports ddg
+
+    V, F = check_mesh(V, F)
+    as_choice(area, ("mixed", "barycentric", "voronoi"), name="area")
+    _boundary_and_check(F, V.shape[0])
+    LwX = cotan_laplacian(V, F) @ V
+    A = vertex_areas(V, F, kind=area)
+    mag = np.linalg.norm(LwX, axis=1)
+    Hmag = 0.5 * _safe_divide(mag, A, "Laplacian")
+    N = vertex_normals(V, F, weighting="angle")
+    sign = np.where(np.einsum("ij,ij->i", -LwX, N) < 0, -1.0, 1.0)
+    return sign * Hmag
+
+
+def principal_curvatures(V, F, *, method: str = "quadric", **options):
+    r"""Principal curvatures and directions at every vertex (§8.5).
+
+    Parameters
+    ----------
+    V : (n, 3) ndarray of float
+    F : (m, 3) ndarray of int
+    method : {"quadric", "normal_lsq", "hk"}
+        ``"quadric"``: local quadric fit (§8.5.1, :func:`geomlab.curvature.quadric_fit`);
+        ``"normal_lsq"``: least squares on the normal curvatures of the incident
+        edges (§8.5.2, :func:`geomlab.curvature.normal_curvature_fit`);
+        ``"hk"``: :math:`\kappa_{1,2} = H \pm\sqrt{\max(H^2 - K, 0)}` from
+        :func:`mean_curvature` and :func:`gaussian_curvature`; H and K carry no
+        direction, so the directions are those of the ``"normal_lsq"`` fit.
+    **options
+        Keyword options of the chosen method (e.g. ``rings=2``, ``radius=0.1``).
+
+    Returns
+    -------
+    k1, k2 : (n,) ndarray of float
+        ``k1 >= k2``; sign convention as :func:`mean_curvature`.
+    d1, d2 : (n, 3) ndarray of float
+        Unit principal directions, tangent to the vertex normal.
+
+    Raises
+    ------
+    ValueError
+        Bad input, unknown method or option, non-manifold edges, too few
+        neighbours for a fit.
+
+    Examples
+    --------
+    >>> from geomlab.surfaces import sphere, tessellate
+    >>> V, F = tessellate(sphere(2.0), 48, 24)
+    >>> k1, k2, d1, d2 = principal_curvatures(V, F)
+    >>> bool(np.allclose(np.median(k1), 0.5, atol=0.02))
+    True
+    """
+    from . import curvature as _c
+
+    V, F = check_mesh(V, F)
+    as_choice(method, ("quadric", "normal_lsq", "hk"), name="method")
+    if method == "quadric":
+        return _c.quadric_fit(V, F, **options)
+    if method == "normal_lsq":
+        return _c.normal_curvature_fit(V, F, **options)
+    if options:
+        raise ValueError(f"options: method 'hk' takes no options, got {sorted(options)}")
+    H = mean_curvature(V, F)
+    K = gaussian_curvature(V, F)
+    root = np.sqrt(np.maximum(H * H - K, 0.0))
+    _, _, d1, d2 = _c.normal_curvature_fit(V, F)
+    return H + root, H - root, d1, d2
+
+
+def dual_cell_segments(V, F, *, kind: str = "barycentric"):
+    r"""Boundaries of the dual cells around the vertices (§8.2), as line segments for drawing.
+
+    Parameters
+    ----------
+    V : (n, 3) ndarray of float
+    F : (m, 3) ndarray of int
+    kind : {"barycentric", "voronoi", "mixed"}
+        Which point of each face the cell boundaries meet at: the barycenter;
+        the circumcenter (outside obtuse triangles, where Voronoi areas turn
+        negative); or Meyer et al.'s mixed choice (circumcenter for
+        non-obtuse faces, else the midpoint of the edge opposite the obtuse angle).
+
+    Returns
+    -------
+    A, B : (3m, 3) ndarray of float
+        Segment ``k`` joins ``A[k]`` (the face point ``c_f``) to ``B[k]`` (the
+        midpoint of one of the face's edges).  Cell i is bounded by the
+        segments of its incident faces; its area is :func:`vertex_areas` ``(kind)``.
+        Degenerate faces use their barycenter.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> V = np.array([[0., 0, 0], [2, 0, 0], [0, 2, 0]]); F = np.array([[0, 1, 2]])
+    >>> A, B = dual_cell_segments(V, F, kind="voronoi")
+    >>> A[0].tolist(), B.tolist()
+    ([1.0, 1.0, 0.0], [[1.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 1.0, 0.0]])
+    """
+    V, F = check_mesh(V, F)
+    as_choice(kind, ("barycentric", "voronoi", "mixed"), name="kind")
+    P = V[F]
+    mids = 0.5 * (P + np.roll(P, -1, axis=1))          # midpoint of edge (i, i+1)
+    center = P.mean(axis=1)
+    if kind != "barycentric":
+        a, b = P[:, 1] - P[:, 0], P[:, 2] - P[:, 0]
+        axb = np.cross(a, b)
+        den = 2.0 * np.einsum("ij,ij->i", axb, axb)
+        num = np.cross(np.einsum("ij,ij->i", a, a)[:, None] * b - np.einsum("ij,ij->i", b, b)[:, None] * a, axb)
+        ok = den > 1e-300 * np.maximum(1.0, np.abs(num).max(axis=1) if num.size else 1.0)
+        cc = P[:, 0] + np.divide(num, den[:, None], out=np.zeros_like(num), where=ok[:, None])
+        center = np.where(ok[:, None], cc, center)
+        if kind == "mixed":
+            theta = corner_angles(V, F)
+            obt = theta > np.pi / 2
+            k = np.argmax(obt, axis=1)                  # the obtuse corner (if any)
+            opp = mids[np.arange(len(F)), (k + 1) % 3]  # midpoint of the edge opposite corner k
+            center = np.where(obt.any(axis=1)[:, None], opp, center)
+    A = np.repeat(center, 3, axis=0)
+    return A, mids.reshape(-1, 3)

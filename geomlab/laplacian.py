@@ -1,4 +1,4 @@
-r"""Discrete Laplace–Beltrami operators (chapter 9).
+r"""Discrete Laplace–Beltrami operators, gradient and divergence (chapter 9).
 
 Sign convention (used everywhere in geomlab, as in the course notes §9.7):
 the weight matrix ``L_w`` returned by :func:`cotan_laplacian` and
@@ -6,6 +6,35 @@ the weight matrix ``L_w`` returned by :func:`cotan_laplacian` and
 ``L_w @ ones == 0``; the Laplace–Beltrami operator is ``L = M^{-1} L_w`` with
 the diagonal mass matrix ``M`` of :func:`mass_matrix`.  On a sphere of radius
 r, ``L x = -2 H n`` with outward normal ``n`` and ``H = 1/r``.
+
+Gradient and divergence
+-----------------------
+:func:`gradient` is the (3m, n) matrix ``G`` mapping vertex values of a
+piecewise-linear (PL) function to its constant gradient on every face.  Rows
+are **stacked by coordinate**: rows ``0..m-1`` are the x components of all
+faces, ``m..2m-1`` the y components, ``2m..3m-1`` the z components (the same
+layout as libigl's ``grad``); ``(G @ u).reshape(3, m).T`` is the (m, 3) array
+of face gradients.  :func:`divergence` is the *integrated* divergence
+``D = -G^T diag(A, A, A)`` (n, 3m), so that
+
+.. math::  L_w = D\,G = -G^T \operatorname{diag}(A)\, G ,
+
+i.e. the discrete version of :math:`\Delta = \operatorname{div}\nabla` and of
+:math:`\int (\operatorname{div} X) u = -\int X\cdot\nabla u`.
+
+Degenerate triangles
+--------------------
+No function here returns inf or NaN.  Cotangents of zero-area faces are
+clamped to ``±COT_CLAMP`` (exactly as :func:`geomlab.ddg.cotangents`), so
+``L_w`` stays finite (but badly conditioned); the gradient of a PL function
+on a zero-area face is defined as zero (such a face carries no area, so the
+Dirichlet energy ignores it — ``L_w = -G^T A G`` then holds only up to the
+clamped entries).  :func:`laplace_beltrami` needs ``M^{-1}`` and raises
+``ValueError`` when a vertex has zero dual area.
+
+Manifoldness is not required by these assemblies (they are sums over faces,
+like libigl's); functions that need a manifold (smoothing, boundary
+conditions) check it with :func:`geomlab.mesh.check_manifold`.
 """
 from __future__ import annotations
 
@@ -13,19 +42,100 @@ import numpy as np
 import scipy.sparse as sp
 
 from ._validate import as_choice, as_faces, check_mesh
-from .ddg import cotangents, vertex_areas
+from .ddg import COT_CLAMP
 
-__all__ = ["cotan_laplacian", "uniform_laplacian", "mass_matrix"]
+__all__ = [
+    "cotan_laplacian",
+    "uniform_laplacian",
+    "mass_matrix",
+    "laplacian_and_mass",
+    "laplace_beltrami",
+    "gradient",
+    "divergence",
+    "mean_curvature_normal",
+]
+
+_KINDS = ("barycentric", "voronoi", "mixed")
 
 
-def _assemble(rows, cols, w, n) -> sp.csr_matrix:
-    """Symmetric matrix with off-diagonal weights ``w`` on (rows, cols) and rows summing to 0."""
-    W = sp.coo_matrix((np.concatenate([w, w]), (np.concatenate([rows, cols]), np.concatenate([cols, rows]))),
-                      shape=(n, n)).tocsr()
-    W.sum_duplicates()
-    d = np.asarray(W.sum(axis=1)).ravel()
-    return (W - sp.diags(d)).tocsr()
+# ----------------------------------------------------------------------------- assembly helpers
 
+def _face_geometry(V, F):
+    """Face geometry in corner-major layout, computed once from the edge vectors.
+
+    Returns ``FT`` (3, m) (the transposed faces), ``sq`` (3, m) squared length
+    of the edge opposite each corner, ``dbl`` (m,) twice the face area,
+    ``cot`` (3, m) cotangent of each corner angle and ``dot`` (3, m) the dot
+    product of the two edges at the corner.  ``cot_i = (l_j^2 + l_k^2 - l_i^2) / (4A)``
+    (law of cosines over twice the area), clamped like :func:`geomlab.ddg.cotangents`.
+    The coordinate-major layout keeps every operation on contiguous length-m arrays.
+    """
+    FT = np.ascontiguousarray(F.T)
+    Q = np.take(np.ascontiguousarray(V.T), FT, axis=1)          # (3 coords, 3 corners, m)
+    E = np.empty_like(Q)                                        # E[:, i] = edge opposite corner i
+    np.subtract(Q[:, 2], Q[:, 1], out=E[:, 0])
+    np.subtract(Q[:, 0], Q[:, 2], out=E[:, 1])
+    np.subtract(Q[:, 1], Q[:, 0], out=E[:, 2])
+    sq = E[0] * E[0] + E[1] * E[1] + E[2] * E[2]               # (3, m)
+    a, b = E[:, 2], E[:, 1]
+    cx = a[1] * b[2] - a[2] * b[1]
+    cy = a[2] * b[0] - a[0] * b[2]
+    cz = a[0] * b[1] - a[1] * b[0]
+    dbl = np.sqrt(cx * cx + cy * cy + cz * cz)                  # |e2 x e1| = 2A
+    dot = 0.5 * (sq[0] + sq[1] + sq[2]) - sq                     # a.b at each corner
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cot = dot / dbl
+    good = dbl > 0
+    if not good.all():
+        bad = ~good
+        cot[:, bad] = np.sign(dot[:, bad]) * COT_CLAMP
+    np.clip(cot, -COT_CLAMP, COT_CLAMP, out=cot)
+    return FT, sq, dbl, cot, dot
+
+
+def _symmetric_from_faces(FT, w, n) -> sp.csr_matrix:
+    """CSR matrix with ``w[i, f]`` on edge (F[f,i+1], F[f,i+2]) (both directions), rows summing to 0.
+
+    One COO -> CSR conversion (which sums duplicate edge entries); the
+    diagonal is computed with ``bincount`` and appended to the same COO.
+    """
+    idx = np.int32 if n < 2**31 - 1 else np.int64
+    FT = FT.astype(idx, copy=False)
+    I = FT[[1, 2, 0]].ravel()
+    J = FT[[2, 0, 1]].ravel()
+    wt = w.ravel()
+    d = -(np.bincount(I, wt, n) + np.bincount(J, wt, n))
+    ar = np.arange(n, dtype=idx)
+    M = sp.coo_matrix((np.concatenate([wt, wt, d]),
+                       (np.concatenate([I, J, ar]), np.concatenate([J, I, ar]))), shape=(n, n))
+    return M.tocsr()
+
+
+def _vertex_mass(FT, sq, dbl, cot, dot, n, kind):
+    """Dual-cell areas (n,) of the given kind from precomputed face geometry."""
+    area = 0.5 * dbl
+    if kind == "barycentric":
+        corner = np.broadcast_to(area / 3.0, (3, area.shape[0]))
+    else:
+        # corner i touches the edges opposite corners i+1 and i+2
+        c_sq = sq * cot
+        corner = (c_sq[[1, 2, 0]] + c_sq[[2, 0, 1]]) / 8.0
+        if kind == "mixed":
+            obtuse = dot < 0                              # angle > pi/2
+            any_obtuse = obtuse.any(axis=0)
+            if any_obtuse.any():
+                ob = obtuse[:, any_obtuse]
+                a = area[any_obtuse]
+                corner[:, any_obtuse] = np.where(ob, a / 2.0, a / 4.0)
+    return np.bincount(FT.ravel(), weights=np.ravel(corner), minlength=n)
+
+
+def _diag(d) -> sp.csr_matrix:
+    n = d.shape[0]
+    return sp.csr_matrix((d, np.arange(n), np.arange(n + 1)), shape=(n, n))
+
+
+# ----------------------------------------------------------------------------- Laplacians
 
 def cotan_laplacian(V, F) -> sp.csr_matrix:
     r"""Cotangent weight matrix ``L_w`` (§9.6), negative semi-definite.
@@ -42,10 +152,16 @@ def cotan_laplacian(V, F) -> sp.csr_matrix:
         for every edge ij (one term on boundary edges), diagonal
         :math:`-\sum_{j} (L_w)_{ij}`.  The same matrix as libigl's ``cotmatrix``.
 
+    Raises
+    ------
+    ValueError
+        Bad ``V``/``F`` (shape, dtype, NaN, index out of range, repeated vertex in a face).
+
     Notes
     -----
     For a piecewise-linear function :math:`u`, :math:`u^T L_w u = -\int_S \|\nabla u\|^2`
-    (the Dirichlet energy), hence symmetric and negative semi-definite.
+    (twice the Dirichlet energy), hence symmetric and negative semi-definite;
+    equivalently :math:`L_w = -G^T \operatorname{diag}(A) G` (see :func:`gradient`).
     Cotangents of degenerate faces are clamped (see :func:`geomlab.ddg.cotangents`).
 
     References
@@ -63,11 +179,8 @@ def cotan_laplacian(V, F) -> sp.csr_matrix:
            [ 0.5,  0. , -0.5]])
     """
     V, F = check_mesh(V, F)
-    cot = cotangents(V, F)
-    # corner i weights the opposite edge (F[:, i+1], F[:, i+2])
-    rows = np.roll(F, -1, axis=1).ravel()
-    cols = np.roll(F, -2, axis=1).ravel()
-    return _assemble(rows, cols, 0.5 * cot.ravel(), V.shape[0])
+    FT, sq, dbl, cot, dot = _face_geometry(V, F)
+    return _symmetric_from_faces(FT, 0.5 * cot, V.shape[0])
 
 
 def uniform_laplacian(F, *, n_vertices: int | None = None, normalized: bool = False) -> sp.csr_matrix:
@@ -83,11 +196,27 @@ def uniform_laplacian(F, *, n_vertices: int | None = None, normalized: bool = Fa
         edge, minus the valence on the diagonal).  If True the umbrella
         operator :math:`D^{-1}(A - D)` of the notes,
         :math:`\Delta f_i = \frac1{|N_i|}\sum_{j\in N_i}(f_j - f_i)`
-        (not symmetric; isolated vertices give zero rows).
+        (not symmetric; isolated vertices give zero rows).  In the
+        ``L = M^{-1} L_w`` form the umbrella operator is ``L_w = A - D`` with
+        the "mass" ``M = D`` (valences).
 
     Returns
     -------
     L : (n, n) scipy.sparse.csr_matrix
+
+    Raises
+    ------
+    ValueError
+        Bad ``F`` (not integer, wrong shape, negative or out-of-range index, repeated vertex).
+
+    Notes
+    -----
+    It ignores the geometry: on a flat but irregular mesh :math:`L_u x \ne 0`
+    although the surface has no curvature (course notes §9.5).
+
+    References
+    ----------
+    G. Taubin, "A Signal Processing Approach to Fair Surface Design", SIGGRAPH 1995.
 
     Examples
     --------
@@ -100,12 +229,15 @@ def uniform_laplacian(F, *, n_vertices: int | None = None, normalized: bool = Fa
     F = as_faces(F, n_vertices=n_vertices)
     n = int(F.max()) + 1 if n_vertices is None else int(n_vertices)
     e = np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1)
-    e = np.unique(e, axis=0)
-    L = _assemble(e[:, 0], e[:, 1], np.ones(len(e)), n)
+    e = np.unique(e[:, 0] * n + e[:, 1])
+    i, j = e // n, e % n
+    A = sp.coo_matrix((np.ones(2 * len(e)), (np.concatenate([i, j]), np.concatenate([j, i]))),
+                      shape=(n, n)).tocsr()
+    deg = np.asarray(A.sum(axis=1)).ravel()
+    L = (A - _diag(deg)).tocsr()
     if normalized:
-        deg = -L.diagonal()
         inv = np.divide(1.0, deg, out=np.zeros_like(deg), where=deg > 0)
-        L = (sp.diags(inv) @ L).tocsr()
+        L = (_diag(inv) @ L).tocsr()
     return L
 
 
@@ -117,12 +249,30 @@ def mass_matrix(V, F, *, kind: str = "mixed") -> sp.csr_matrix:
     V : (n, 3) ndarray of float
     F : (m, 3) ndarray of int
     kind : {"barycentric", "voronoi", "mixed"}
-        Which dual-cell area (see :func:`geomlab.ddg.vertex_areas`); "mixed" is
-        the default and is what libigl calls ``MASSMATRIX_TYPE_VORONOI``.
+        Which dual-cell area (see :func:`geomlab.ddg.vertex_areas`):
+        a third of each incident face; the pure circumcentric Voronoi cell
+        (can be negative near obtuse triangles); Meyer et al.'s mixed cell
+        (the default, what libigl calls ``MASSMATRIX_TYPE_VORONOI``).
 
     Returns
     -------
     M : (n, n) scipy.sparse.csr_matrix, diagonal; its trace is the surface area.
+        Unreferenced vertices get 0.
+
+    Raises
+    ------
+    ValueError
+        Bad ``V``/``F``, or ``kind`` not one of the three names.
+
+    Notes
+    -----
+    Voronoi corner area of corner i in face ijk:
+    :math:`\tfrac18(\|e_{ij}\|^2\cot\gamma_k + \|e_{ik}\|^2\cot\gamma_j)`.
+
+    References
+    ----------
+    M. Meyer, M. Desbrun, P. Schröder, A. H. Barr, "Discrete
+    Differential-Geometry Operators for Triangulated 2-Manifolds", VisMath 2002.
 
     Examples
     --------
@@ -132,5 +282,237 @@ def mass_matrix(V, F, *, kind: str = "mixed") -> sp.csr_matrix:
     0.5
     """
     V, F = check_mesh(V, F)
-    as_choice(kind, ("barycentric", "voronoi", "mixed"), name="kind")
-    return sp.diags(vertex_areas(V, F, kind=kind)).tocsr()
+    as_choice(kind, _KINDS, name="kind")
+    FT, sq, dbl, cot, dot = _face_geometry(V, F)
+    return _diag(_vertex_mass(FT, sq, dbl, cot, dot, V.shape[0], kind))
+
+
+def laplacian_and_mass(V, F, *, kind: str = "mixed") -> tuple[sp.csr_matrix, sp.csr_matrix]:
+    r"""Both ``L_w`` (cotangent) and ``M`` in one pass over the faces (§9.7).
+
+    Equal to ``(cotan_laplacian(V, F), mass_matrix(V, F, kind=kind))`` but
+    validates and computes the face geometry once.
+
+    Parameters
+    ----------
+    V : (n, 3) ndarray of float
+    F : (m, 3) ndarray of int
+    kind : {"barycentric", "voronoi", "mixed"}
+
+    Returns
+    -------
+    L_w : (n, n) csr_matrix
+    M : (n, n) csr_matrix, diagonal
+
+    Raises
+    ------
+    ValueError
+        Bad ``V``/``F`` or ``kind``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> V = np.array([[0., 0, 0], [1, 0, 0], [0, 1, 0]]); F = np.array([[0, 1, 2]])
+    >>> Lw, M = laplacian_and_mass(V, F)
+    >>> float(abs(Lw @ np.ones(3)).max()), float(M.sum())
+    (0.0, 0.5)
+    """
+    V, F = check_mesh(V, F)
+    as_choice(kind, _KINDS, name="kind")
+    FT, sq, dbl, cot, dot = _face_geometry(V, F)
+    n = V.shape[0]
+    return _symmetric_from_faces(FT, 0.5 * cot, n), _diag(_vertex_mass(FT, sq, dbl, cot, dot, n, kind))
+
+
+def laplace_beltrami(V, F, *, kind: str = "mixed") -> sp.csr_matrix:
+    r"""The discrete Laplace–Beltrami operator ``L = M^{-1} L_w`` (§9.7).
+
+    Parameters
+    ----------
+    V : (n, 3) ndarray of float
+    F : (m, 3) ndarray of int
+    kind : {"barycentric", "voronoi", "mixed"}
+        Mass matrix (see :func:`mass_matrix`).
+
+    Returns
+    -------
+    L : (n, n) csr_matrix
+        Not symmetric.  ``(L u)_i`` approximates :math:`\Delta u(v_i)`.
+
+    Raises
+    ------
+    ValueError
+        Bad ``V``/``F``/``kind``; a vertex with zero or negative dual area
+        (unreferenced, surrounded only by degenerate faces, or a negative pure
+        Voronoi cell): ``M^{-1}`` would be inf.
+
+    Notes
+    -----
+    To *solve* :math:`L x = b` use the symmetric system :math:`L_w x = M b`
+    (course notes §9.7.1) — see :func:`geomlab.functions.solve_poisson`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> V = np.array([[0., 0, 0], [1, 0, 0], [0, 1, 0]]); F = np.array([[0, 1, 2]])
+    >>> laplace_beltrami(V, F).toarray().round(2)
+    array([[-4.,  2.,  2.],
+           [ 4., -4.,  0.],
+           [ 4.,  0., -4.]])
+    """
+    Lw, M = laplacian_and_mass(V, F, kind=kind)
+    a = M.diagonal()
+    bad = np.flatnonzero(~(a > 0))
+    if bad.size:
+        raise ValueError(f"V, F: vertex/vertices {bad[:10].tolist()} have dual area {a[bad[:10]].tolist()} "
+                         "(unreferenced, only degenerate faces, or a negative Voronoi cell); "
+                         "expected positive vertex areas to form M^-1 L_w")
+    return (_diag(1.0 / a) @ Lw).tocsr()
+
+
+def mean_curvature_normal(V, F) -> np.ndarray:
+    r"""Mean-curvature normal :math:`H\mathbf n = -\tfrac12 L\mathbf x` per vertex (§9.8).
+
+    Parameters
+    ----------
+    V : (n, 3) ndarray of float
+    F : (m, 3) ndarray of int
+
+    Returns
+    -------
+    Hn : (n, 3) ndarray of float
+        :math:`|H| = \|L x\| / 2`; with outward normals ``H > 0`` on a sphere,
+        so ``Hn`` points outward there (``L x`` points to the centre).
+        Boundary vertices carry the boundary-curve term and are not meaningful.
+
+    Raises
+    ------
+    ValueError
+        As :func:`laplace_beltrami` (zero dual area).
+
+    References
+    ----------
+    Meyer, Desbrun, Schröder, Barr 2002 (see :func:`mass_matrix`).
+
+    Examples
+    --------
+    >>> from geomlab.meshgen import icosphere
+    >>> V, F = icosphere(3, radius=2.0)
+    >>> import numpy as np
+    >>> bool(abs(np.linalg.norm(mean_curvature_normal(V, F), axis=1).mean() - 0.5) < 0.01)
+    True
+    """
+    L = laplace_beltrami(V, F)
+    return -0.5 * (L @ np.asarray(V, dtype=float))
+
+
+# ----------------------------------------------------------------------------- gradient / divergence
+
+def _hat_gradients(V, F):
+    """Per-face gradients of the three hat functions (m, 3, 3) and face areas (m,).
+
+    :math:`\nabla B_i = (N \times e_i) / (2A)` with ``e_i`` the edge opposite
+    corner i (counter-clockwise) and N the unit normal; zero on zero-area faces.
+    """
+    P = V[F]
+    E = np.roll(P, -2, axis=1) - np.roll(P, -1, axis=1)          # e_i = v_{i+2} - v_{i+1}
+    C = np.cross(P[:, 1] - P[:, 0], P[:, 2] - P[:, 0])          # 2A N
+    dbl = np.linalg.norm(C, axis=1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        s = np.where(dbl > 0, 1.0 / (dbl * dbl), 0.0)         # 1 / (2A)^2 ; N/(2A) = C/(2A)^2
+    Ghat = np.cross(C[:, None, :], E) * s[:, None, None]
+    return Ghat, 0.5 * dbl
+
+
+def gradient(V, F) -> sp.csr_matrix:
+    r"""Gradient operator of piecewise-linear functions, (3m, n) sparse (§9.4.4).
+
+    Parameters
+    ----------
+    V : (n, 3) ndarray of float
+    F : (m, 3) ndarray of int
+
+    Returns
+    -------
+    G : (3m, n) csr_matrix
+        Rows stacked by coordinate: ``(G @ u)[c*m + f]`` is component ``c``
+        (x, y, z) of :math:`\nabla u` on face ``f``; use
+        ``(G @ u).reshape(3, m).T`` for an (m, 3) array.  Same layout as
+        libigl's ``grad``.  Rows of zero-area faces are zero.
+
+    Raises
+    ------
+    ValueError
+        Bad ``V``/``F``.
+
+    Notes
+    -----
+    On face ijk, :math:`\nabla u = \sum_{l\in\{i,j,k\}} u_l \nabla B_l` with
+    :math:`\nabla B_i = \frac{(v_k - v_j)^\perp}{2A}` where :math:`\perp` is
+    the counter-clockwise rotation by 90° in the face plane
+    (:math:`w^\perp = N\times w`).  Every row sums to zero (gradient of a constant).
+
+    References
+    ----------
+    M. Botsch, L. Kobbelt, M. Pauly, P. Alliez, B. Lévy, *Polygon Mesh
+    Processing*, AK Peters 2010, §3.3.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> V = np.array([[0., 0, 0], [1, 0, 0], [0, 1, 0]]); F = np.array([[0, 1, 2]])
+    >>> (gradient(V, F) @ np.array([0., 1, 0])).tolist()    # u = x
+    [1.0, 0.0, 0.0]
+    """
+    V, F = check_mesh(V, F)
+    Ghat, _ = _hat_gradients(V, F)
+    m, n = F.shape[0], V.shape[0]
+    rows = (np.arange(3)[:, None, None] * m + np.arange(m)[None, :, None]) + np.zeros((1, 1, 3), dtype=np.int64)
+    cols = np.broadcast_to(F[None, :, :], (3, m, 3))
+    vals = np.moveaxis(Ghat, 2, 0)                                 # (3 coords, m, 3 corners)
+    return sp.coo_matrix((vals.ravel(), (rows.ravel(), cols.ravel())), shape=(3 * m, n)).tocsr()
+
+
+def divergence(V, F) -> sp.csr_matrix:
+    r"""Integrated divergence of per-face vector fields, (n, 3m) sparse (§9.6).
+
+    Parameters
+    ----------
+    V : (n, 3) ndarray of float
+    F : (m, 3) ndarray of int
+
+    Returns
+    -------
+    D : (n, 3m) csr_matrix
+        ``D = -G^T diag(A, A, A)``: for a face field ``X`` stacked like the
+        output of :func:`gradient` (``X_stacked = X.T.ravel()``),
+        :math:`(D X)_i = -\sum_{f \ni i} A_f\, X_f\cdot\nabla B_i`, the
+        divergence *integrated* over the dual cell of vertex i (divide by the
+        vertex areas for point values).  Hence ``D @ G == L_w``.
+
+    Raises
+    ------
+    ValueError
+        Bad ``V``/``F``.
+
+    Notes
+    -----
+    Discrete divergence theorem / integration by parts:
+    :math:`\int_S (\operatorname{div} X)\, B_i = -\int_S X\cdot\nabla B_i`
+    for the hat function :math:`B_i` of an interior vertex.
+
+    References
+    ----------
+    K. Crane, C. Weischedel, M. Wardetzky, "Geodesics in Heat", ACM TOG 2013 (eq. 6).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> V = np.array([[0., 0, 0], [1, 0, 0], [0, 1, 0]]); F = np.array([[0, 1, 2]])
+    >>> bool(abs(divergence(V, F) @ gradient(V, F) - cotan_laplacian(V, F)).max() < 1e-12)
+    True
+    """
+    V, F = check_mesh(V, F)
+    G = gradient(V, F)
+    A = 0.5 * np.linalg.norm(np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]]), axis=1)
+    return (-(G.T @ _diag(np.tile(A, 3)))).tocsr()
