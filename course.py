@@ -55,7 +55,8 @@ def lab(args) -> int:
 def test(args) -> int:
     ensure_env("test")
     env = dict(os.environ, PYTHONHASHSEED="0", MPLBACKEND="Agg")
-    rc = run(PY, "-m", "pytest", "tests", *args, env=env)
+    # package tests + every docstring example + the browser suite (tests/browser)
+    rc = run(PY, "-m", "pytest", "--doctest-modules", "geomlab", "tests", *args, env=env)
     rc_nb = run(PY, "-m", "pytest", "--nbval-lax", "-p", "no:cacheprovider", "notebooks", *args, env=env)
     # pytest exit code 5 means "no tests collected": a failure for us
     return rc or rc_nb
