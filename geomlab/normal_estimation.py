@@ -1,0 +1,232 @@
+r"""Normal estimation for point clouds (chapter 3).
+
+Two steps (Hoppe et al. 1992):
+
+1. **Direction** by local plane fitting: for every point take its ``k``
+   nearest neighbours (or an ``r``-ball), and fit the least-squares plane by
+   PCA: the plane passes through the centroid :math:`m` and its normal is
+   the eigenvector of the scatter matrix :math:`S = \sum_i y_i y_i^T`,
+   :math:`y_i = x_i - m`, with the **smallest** eigenvalue.
+2. **Orientation** by propagation: the sign of a PCA normal is arbitrary.
+   Walk a minimum spanning tree of the neighbourhood graph with edge cost
+   :math:`1 - |n_i\cdot n_j|` (so the walk crosses nearly parallel normals
+   first) and flip a neighbour whenever :math:`n_i\cdot n_j < 0`.
+
+Works in any dimension ``d`` (``d = 2``: normals of a curve sampled by points).
+
+References
+----------
+H. Hoppe, T. DeRose, T. Duchamp, J. McDonald, W. Stuetzle, "Surface
+reconstruction from unorganized points", SIGGRAPH 1992.
+M. Pauly, M. Gross, L. Kobbelt, "Efficient simplification of point-sampled
+surfaces", IEEE Visualization 2002 (surface variation).
+"""
+from __future__ import annotations
+
+import numpy as np
+import scipy.sparse as sp
+from scipy.sparse import csgraph
+
+from ._validate import as_index, as_nonnegative_int, as_points, as_positive
+from .pointsets import NeighborSearch
+
+__all__ = ["fit_plane", "scatter_matrices", "pca_normals", "orient_normals", "orient_towards"]
+
+
+def fit_plane(X):
+    r"""Least-squares plane (hyperplane) through points by PCA (§3.1).
+
+    Minimizes :math:`\sum_i ((x_i - c)^T n)^2` over :math:`c` and unit :math:`n`:
+    the optimum has :math:`c = m` (the centroid) and :math:`n` the eigenvector of
+    :math:`S = Y Y^T` for its smallest eigenvalue.
+
+    Parameters
+    ----------
+    X : (n, d) array_like, n >= d
+
+    Returns
+    -------
+    centroid : (d,) ndarray
+    normal : (d,) ndarray, unit length (sign arbitrary: see :func:`orient_normals`)
+    eigenvalues : (d,) ndarray, ascending; ``eigenvalues[0]`` is the sum of squared distances to the plane.
+
+    Examples
+    --------
+    >>> c, n, lam = fit_plane([[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]])
+    >>> c, np.abs(n), lam.round(6)
+    (array([0.5, 0.5, 0. ]), array([0., 0., 1.]), array([0., 1., 1.]))
+    """
+    X = as_points(X, name="X")
+    if len(X) < X.shape[1]:
+        raise ValueError(f"X: {len(X)} point(s) cannot determine a plane in {X.shape[1]}D; "
+                         f"expected at least {X.shape[1]}")
+    m = X.mean(axis=0)
+    Y = X - m
+    lam, vec = np.linalg.eigh(Y.T @ Y)
+    return m, vec[:, 0], np.clip(lam, 0.0, None)
+
+
+def _neighbourhoods(P, k, radius):
+    if (k is None) == (radius is None):
+        raise ValueError("k, radius: give exactly one of k (nearest neighbours) or radius (ball)")
+    search = NeighborSearch(P)
+    if k is not None:
+        k = as_nonnegative_int(k, name="k", minimum=P.shape[1], maximum=len(P))
+        return search.knn(P, k)[1], None
+    radius = as_positive(radius, name="radius")
+    balls = search.ball(P, radius)
+    counts = np.array([len(b) for b in balls])
+    idx = np.full((len(P), counts.max()), -1, dtype=np.int64)
+    for i, b in enumerate(balls):
+        idx[i, :len(b)] = b
+    return idx, counts
+
+
+def scatter_matrices(P, *, k: int | None = None, radius: float | None = None):
+    r"""Centroid and scatter matrix of every point's neighbourhood (vectorized).
+
+    Parameters
+    ----------
+    P : (n, d) array_like
+    k : int, optional
+        Number of nearest neighbours (the point itself included), ``d <= k <= n``.
+    radius : float, optional
+        Ball radius instead of ``k``; every ball must hold at least ``d`` points.
+
+    Returns
+    -------
+    centroids : (n, d) ndarray
+    S : (n, d, d) ndarray
+        :math:`S_i = \sum_{j\in N(i)} (x_j - m_i)(x_j - m_i)^T`.
+    """
+    P = as_points(P, name="P")
+    idx, counts = _neighbourhoods(P, k, radius)
+    if counts is None:
+        Xn = P[idx]                                        # (n, k, d)
+        m = Xn.mean(axis=1)
+        Y = Xn - m[:, None, :]
+    else:
+        if counts.min() < P.shape[1]:
+            bad = int(np.argmin(counts))
+            raise ValueError(f"radius: the ball around point {bad} holds only {counts[bad]} point(s); "
+                             f"expected at least {P.shape[1]} (increase radius)")
+        mask = (idx >= 0)[:, :, None]
+        Xn = np.where(mask, P[np.maximum(idx, 0)], 0.0)
+        m = Xn.sum(axis=1) / counts[:, None]
+        Y = np.where(mask, Xn - m[:, None, :], 0.0)
+    return m, np.einsum("nki,nkj->nij", Y, Y)
+
+
+def pca_normals(P, *, k: int | None = 12, radius: float | None = None):
+    r"""Unoriented normal of every point by local PCA (§3.1).
+
+    Parameters
+    ----------
+    P : (n, d) array_like
+    k, radius
+        Neighbourhood: ``k`` nearest neighbours (default 12) or an ``r``-ball
+        (pass ``k=None, radius=r``).
+
+    Returns
+    -------
+    N : (n, d) ndarray
+        Unit normals (eigenvector of the smallest eigenvalue); signs are arbitrary.
+    variation : (n,) ndarray
+        Surface variation :math:`\lambda_0 / \sum_j \lambda_j \in [0, 1/d]`:
+        0 on a plane, :math:`1/d` for isotropic noise (Pauly et al. 2002).
+
+    Examples
+    --------
+    >>> rng = np.random.default_rng(0)
+    >>> P = np.c_[rng.random((100, 2)), np.zeros(100)]
+    >>> N, var = pca_normals(P, k=8)
+    >>> bool(np.allclose(np.abs(N[:, 2]), 1.0)), float(var.max()) < 1e-12
+    (True, True)
+    """
+    if radius is not None:
+        k = None
+    _, S = scatter_matrices(P, k=k, radius=radius)
+    lam, vec = np.linalg.eigh(S)                           # batched, ascending
+    lam = np.clip(lam, 0.0, None)
+    tot = lam.sum(axis=1)
+    variation = np.divide(lam[:, 0], tot, out=np.zeros_like(tot), where=tot > 0)
+    return vec[:, :, 0], variation
+
+
+def orient_normals(P, N, *, k: int = 10, root: int | None = None, root_direction=None):
+    r"""Consistently orient normals by propagation along a minimum spanning tree (§3, Hoppe 1992).
+
+    Parameters
+    ----------
+    P : (n, d) array_like
+    N : (n, d) array_like
+        Unoriented unit normals.
+    k : int
+        Neighbours in the graph (symmetrized k-NN graph).
+    root : int, optional
+        Where the propagation starts (default: the point with the largest last
+        coordinate, whose normal is turned to point along ``+e_d``, i.e. outward
+        for a closed surface).
+    root_direction : (d,) array_like, optional
+        Direction the root's normal should agree with (default ``+e_d``).
+
+    Returns
+    -------
+    N_oriented : (n, d) ndarray
+        A copy of ``N`` with some normals flipped; each connected component of
+        the k-NN graph is propagated from its own highest point.
+
+    Notes
+    -----
+    Edge costs :math:`1 - |n_i\cdot n_j| + \varepsilon` make the tree prefer
+    nearly parallel neighbours, so sharp regions are crossed last; along each
+    tree edge the child is flipped if :math:`n_{parent}\cdot n_{child} < 0`.
+    """
+    P = as_points(P, name="P")
+    N = as_points(N, name="N", dim=P.shape[1])
+    if len(N) != len(P):
+        raise ValueError(f"N: has {len(N)} rows; expected one normal per point ({len(P)})")
+    k = as_nonnegative_int(k, name="k", minimum=1, maximum=max(1, len(P) - 1))
+    d = P.shape[1]
+    up = np.eye(d)[-1] if root_direction is None else as_points(np.atleast_2d(root_direction),
+                                                              name="root_direction", dim=d)[0]
+    n = len(P)
+    if n == 1:
+        return N * np.sign(N[0] @ up or 1.0)
+    _, idx = NeighborSearch(P).knn(P, k + 1)
+    rows = np.repeat(np.arange(n), k)
+    cols = idx[:, 1:].ravel()
+    w = 1.0 - np.abs(np.einsum("ij,ij->i", N[rows], N[cols])) + 1e-9
+    G = sp.coo_matrix((w, (rows, cols)), shape=(n, n)).tocsr()
+    G = G.maximum(G.T)
+    T = csgraph.minimum_spanning_tree(G)
+    T = T + T.T
+    n_comp, labels = csgraph.connected_components(T, directed=False)
+    out = N.copy()
+    roots = []
+    for c in range(n_comp):
+        members = np.flatnonzero(labels == c)
+        roots.append(members[np.argmax(P[members, -1])])
+    if root is not None:
+        r = as_index(root, n, name="root")
+        roots[labels[r]] = r
+    sign = np.ones(n)
+    for r in roots:
+        order, pred = csgraph.breadth_first_order(T, r, directed=False, return_predecessors=True)
+        child, parent = order[1:], pred[order[1:]]
+        agree = np.where(np.einsum("ij,ij->i", N[parent], N[child]) < 0, -1.0, 1.0)
+        s, pa, ag = sign.tolist(), parent.tolist(), agree.tolist()
+        s[r] = -1.0 if N[r] @ up < 0 else 1.0
+        for v, p, a in zip(child.tolist(), pa, ag):          # BFS order: parents before children
+            s[v] = s[p] * a
+        sign = np.asarray(s)
+    return out * sign[:, None]
+
+
+def orient_towards(P, N, viewpoint):
+    """Flip normals to face a viewpoint (e.g. the scanner position): ``n · (viewpoint - p) >= 0``."""
+    P = as_points(P, name="P")
+    N = as_points(N, name="N", dim=P.shape[1])
+    v = as_points(np.atleast_2d(viewpoint), name="viewpoint", dim=P.shape[1])[0]
+    s = np.einsum("ij,ij->i", N, v - P)
+    return np.where((s < 0)[:, None], -N, N)
