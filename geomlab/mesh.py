@@ -1,0 +1,741 @@
+"""Mesh topology: edges, boundary, components, manifoldness, orientation, Euler characteristic (§2.1).
+
+Everything here works on the face array ``F`` alone (connectivity, §2.1.3)
+and is vectorized: edges are found by sorting/``np.unique`` on integer keys,
+components with :func:`scipy.sparse.csgraph.connected_components`.  Every
+function runs in :math:`O(m \\log m)` for ``m`` faces.
+
+Edge indexing (used by :mod:`geomlab.adjacency` and :mod:`geomlab.halfedge`)
+---------------------------------------------------------------------------
+``edges(F)`` lists the unique undirected edges as rows ``(i, j)`` with
+``i < j``, sorted lexicographically.  Edge ``k`` of the mesh is row ``k``.
+Face ``f`` has the edges ``(F[f,0], F[f,1])``, ``(F[f,1], F[f,2])``,
+``(F[f,2], F[f,0])``; :func:`face_edges` gives their indices.
+
+Vertices that no face references (unreferenced vertices) are ignored by the
+topological counts: :func:`euler_characteristic` counts only the vertices
+that ``F`` uses.
+"""
+from __future__ import annotations
+
+import numpy as np
+import scipy.sparse as sp
+from scipy.sparse.csgraph import connected_components as _cc
+
+from ._validate import as_faces
+
+__all__ = [
+    "edges", "face_edges", "edge_face_counts", "boundary_edges", "boundary_loops",
+    "connected_components", "nonmanifold_edges", "nonmanifold_vertices",
+    "is_edge_manifold", "is_vertex_manifold", "check_manifold", "inconsistent_edges",
+    "is_oriented", "is_orientable",
+    "orient", "euler_characteristic", "genus", "topology",
+]
+
+
+# ----------------------------------------------------------------------------- edges
+
+def _faces(F) -> np.ndarray:
+    return as_faces(F)
+
+
+def _edge_map(F: np.ndarray):
+    """Unique edges ``E`` (e, 2) and per-face edge ids ``fe`` (m, 3) of a validated ``F``."""
+    m = F.shape[0]
+    n = int(F.max()) + 1
+    a = F.ravel()                                   # corner k of face f: F[f, k]
+    b = F[:, [1, 2, 0]].ravel()                     # next corner
+    lo, hi = np.minimum(a, b), np.maximum(a, b)
+    keys = lo * n + hi
+    uniq, inv = np.unique(keys, return_inverse=True)
+    E = np.stack([uniq // n, uniq % n], axis=1)
+    return E, inv.reshape(m, 3)
+
+
+def edges(F) -> np.ndarray:
+    """Unique undirected edges of a triangle mesh (§2.1.3).
+
+    Parameters
+    ----------
+    F : (m, 3) array_like of int
+        Triangles.
+
+    Returns
+    -------
+    E : (e, 2) ndarray of int64
+        Rows ``(i, j)`` with ``i < j``, sorted lexicographically (a
+        deterministic order shared by the whole library).
+
+    Raises
+    ------
+    ValueError
+        If ``F`` is not a valid (m, 3) integer face array.
+
+    Notes
+    -----
+    :math:`E = \\{\\{i, j\\} : i, j \\text{ consecutive in some face}\\}`;
+    found by sorting the :math:`3m` integer keys :math:`\\min(i,j)\\,n + \\max(i,j)`.
+
+    References
+    ----------
+    M. Botsch et al., *Polygon Mesh Processing*, AK Peters 2010, §2.1.
+
+    Examples
+    --------
+    >>> edges([[0, 1, 2], [0, 2, 3]]).tolist()
+    [[0, 1], [0, 2], [0, 3], [1, 2], [2, 3]]
+    """
+    return _edge_map(_faces(F))[0]
+
+
+def face_edges(F) -> np.ndarray:
+    """Edge indices of every face (FE relation, §2.3.3).
+
+    Parameters
+    ----------
+    F : (m, 3) array_like of int
+
+    Returns
+    -------
+    FE : (m, 3) ndarray of int64
+        ``FE[f, k]`` is the row of :func:`edges` joining ``F[f, k]`` and ``F[f, (k+1) % 3]``.
+
+    Examples
+    --------
+    >>> face_edges([[0, 1, 2], [0, 2, 3]]).tolist()
+    [[0, 3, 1], [1, 4, 2]]
+    """
+    return _edge_map(_faces(F))[1]
+
+
+def edge_face_counts(F) -> np.ndarray:
+    """Number of faces incident to each edge of :func:`edges`, shape (e,).
+
+    Examples
+    --------
+    >>> edge_face_counts([[0, 1, 2], [0, 2, 3]]).tolist()
+    [1, 2, 1, 1, 1]
+    """
+    F = _faces(F)
+    E, fe = _edge_map(F)
+    return np.bincount(fe.ravel(), minlength=E.shape[0])
+
+
+def boundary_edges(F) -> np.ndarray:
+    """Edges with exactly one incident face (§2.1.2).
+
+    Parameters
+    ----------
+    F : (m, 3) array_like of int
+
+    Returns
+    -------
+    B : (b, 2) ndarray of int64
+        Boundary edges, sorted rows ``i < j`` in the order of :func:`edges`.
+        Empty (0, 2) for a closed (watertight) mesh.
+
+    Notes
+    -----
+    :math:`\\partial M = \\{e \\in E : |\\{f \\ni e\\}| = 1\\}`.
+
+    Examples
+    --------
+    >>> boundary_edges([[0, 1, 2], [0, 2, 3]]).tolist()
+    [[0, 1], [0, 3], [1, 2], [2, 3]]
+    """
+    F = _faces(F)
+    E, fe = _edge_map(F)
+    cnt = np.bincount(fe.ravel(), minlength=E.shape[0])
+    return E[cnt == 1]
+
+
+def _directed_boundary(F: np.ndarray):
+    """Boundary half-edges ``(a, b)`` as traversed by their face."""
+    E, fe = _edge_map(F)
+    cnt = np.bincount(fe.ravel(), minlength=E.shape[0])
+    mask = (cnt == 1)[fe.ravel()]
+    a = F.ravel()[mask]
+    b = F[:, [1, 2, 0]].ravel()[mask]
+    return a, b
+
+
+def boundary_loops(F) -> list[np.ndarray]:
+    """Boundary loops as ordered vertex cycles, oriented like the faces (§2.1.8).
+
+    Parameters
+    ----------
+    F : (m, 3) array_like of int
+
+    Returns
+    -------
+    loops : list of (k_i,) ndarray of int64
+        One array per boundary loop; consecutive entries (and last -> first)
+        are boundary edges.  If the faces are consistently oriented, each
+        loop is traversed in the direction of its face's half-edges (the
+        surface lies to the left, seen from outside).  Loops start at their
+        smallest vertex and are sorted by it.  Empty list for a closed mesh.
+
+    Raises
+    ------
+    ValueError
+        If a vertex has more than two boundary edges (a pinched boundary
+        vertex, §2.1.4) or an edge has more than two faces: the loops are
+        then not well defined.  The message names the vertices/edges.
+
+    Notes
+    -----
+    In a manifold, consistently oriented mesh every boundary vertex has
+    exactly one outgoing and one incoming boundary half-edge, so
+    ``succ[a] = b`` is a permutation of the boundary vertices; its cycles are
+    the loops.  Positions along each cycle are found by pointer doubling
+    (:math:`O(b \\log b)`, no Python loop).  For inconsistently oriented
+    input (e.g. a Möbius strip) the loops are walked along the undirected
+    boundary graph instead.
+
+    Examples
+    --------
+    >>> [l.tolist() for l in boundary_loops([[0, 1, 2], [0, 2, 3]])]
+    [[0, 1, 2, 3]]
+    """
+    F = _faces(F)
+    E, fe = _edge_map(F)
+    cnt = np.bincount(fe.ravel(), minlength=E.shape[0])
+    if np.any(cnt > 2):
+        bad = E[cnt > 2]
+        raise ValueError(f"F: non-manifold edge(s) {bad[:5].tolist()} have more than two faces; "
+                         "boundary loops need an edge-manifold mesh")
+    a, b = _directed_boundary(F)
+    if a.size == 0:
+        return []
+    n = int(F.max()) + 1
+    deg = np.bincount(np.concatenate([a, b]), minlength=n)
+    if np.any(deg > 2):
+        bad = np.flatnonzero(deg > 2)
+        raise ValueError(f"F: vertex/vertices {bad[:10].tolist()} have {deg[bad[0]]} boundary edges "
+                         "(pinched boundary vertex); expected 0 or 2 at every vertex")
+    out_deg = np.bincount(a, minlength=n)
+    if np.any(out_deg > 1):                          # inconsistent orientation: walk undirected
+        return _walk_undirected(a, b)
+    succ = np.arange(n)
+    succ[a] = b
+    verts = np.unique(a)
+    # label cycles: component = min vertex on the cycle (connected components of succ graph)
+    G = sp.csr_matrix((np.ones(a.size), (a, b)), shape=(n, n))
+    _, lab = _cc(G, directed=True, connection="weak")
+    lab_v = lab[verts]
+    start = np.full(n, n, dtype=np.int64)
+    np.minimum.at(start, lab_v, verts)             # smallest vertex of each cycle
+    start_of = start[lab_v]
+    # break each cycle just before its start: predecessor of start points to itself
+    pred = np.arange(n)
+    pred[b] = a
+    jump = succ.copy()
+    brk = pred[start[np.unique(lab_v)]]
+    jump[brk] = brk
+    dist = np.zeros(n, dtype=np.int64)
+    dist[verts] = 1
+    dist[brk] = 0
+    for _ in range(int(np.ceil(np.log2(max(verts.size, 2)))) + 1):
+        dist = dist + dist[jump]
+        jump = jump[jump]
+    order = np.lexsort((-dist[verts], start_of))
+    sv = verts[order]
+    cuts = np.flatnonzero(np.diff(start_of[order])) + 1
+    return [np.ascontiguousarray(x, dtype=np.int64) for x in np.split(sv, cuts)]
+
+
+def _count_boundary_loops(F, E, fe) -> int:
+    """Number of boundary loops = components of the boundary graph (manifold input)."""
+    cnt = np.bincount(fe.ravel(), minlength=E.shape[0])
+    B = E[cnt == 1]
+    if B.shape[0] == 0:
+        return 0
+    verts, inv = np.unique(B, return_inverse=True)
+    inv = inv.reshape(-1, 2)
+    G = sp.csr_matrix((np.ones(B.shape[0]), (inv[:, 0], inv[:, 1])), shape=(verts.size,) * 2)
+    return int(_cc(G, directed=False)[0])
+
+
+def _walk_undirected(a, b) -> list[np.ndarray]:
+    nbrs: dict[int, list[int]] = {}
+    for x, y in zip(a.tolist(), b.tolist()):
+        nbrs.setdefault(x, []).append(y)
+        nbrs.setdefault(y, []).append(x)
+    seen: set[int] = set()
+    loops = []
+    for s in sorted(nbrs):
+        if s in seen:
+            continue
+        loop, prev, cur = [s], -1, s
+        seen.add(s)
+        for _ in range(len(nbrs)):
+            n0, n1 = nbrs[cur]
+            nxt = n0 if n0 != prev else n1
+            if nxt == s:
+                break
+            loop.append(nxt)
+            seen.add(nxt)
+            prev, cur = cur, nxt
+        loops.append(np.array(loop, dtype=np.int64))
+    return loops
+
+
+# ----------------------------------------------------------------------------- components
+
+def _face_adjacency(F: np.ndarray, fe: np.ndarray, n_edges: int) -> sp.csr_matrix:
+    """Face-face adjacency through shared edges (all pairs for non-manifold edges)."""
+    m = F.shape[0]
+    face = np.repeat(np.arange(m), 3)
+    order = np.argsort(fe.ravel(), kind="stable")
+    e_sorted = fe.ravel()[order]
+    f_sorted = face[order]
+    same = e_sorted[1:] == e_sorted[:-1]           # consecutive faces of one edge: a chain suffices
+    r, c = f_sorted[:-1][same], f_sorted[1:][same]
+    return sp.csr_matrix((np.ones(r.size), (r, c)), shape=(m, m))
+
+
+def connected_components(F):
+    """Connected components of the faces (through shared edges) (§2.1.8, c).
+
+    Parameters
+    ----------
+    F : (m, 3) array_like of int
+
+    Returns
+    -------
+    count : int
+        Number of components ``c``.
+    labels : (m,) ndarray of int64
+        Component of every face, numbered in order of first appearance.
+
+    Notes
+    -----
+    Faces that touch only at a vertex are in different components (they are
+    connected through a non-manifold vertex, which :func:`nonmanifold_vertices`
+    reports).  Uses :func:`scipy.sparse.csgraph.connected_components` on the
+    face adjacency graph.
+
+    Examples
+    --------
+    >>> c, lab = connected_components([[0, 1, 2], [3, 4, 5], [0, 2, 6]])
+    >>> c, lab.tolist()
+    (2, [0, 1, 0])
+    """
+    F = _faces(F)
+    E, fe = _edge_map(F)
+    return _components(F, fe, E.shape[0])
+
+
+def _components(F, fe, n_edges):
+    A = _face_adjacency(F, fe, n_edges)
+    c, lab = _cc(A, directed=False)
+    # renumber in order of first appearance (deterministic, independent of scipy internals)
+    _, first = np.unique(lab, return_index=True)
+    rank = np.empty(c, dtype=np.int64)
+    rank[np.argsort(first)] = np.arange(c)
+    return int(c), rank[lab].astype(np.int64)
+
+
+# ----------------------------------------------------------------------------- manifoldness
+
+def nonmanifold_edges(F) -> np.ndarray:
+    """Edges shared by more than two faces (§2.1.4).
+
+    Parameters
+    ----------
+    F : (m, 3) array_like of int
+
+    Returns
+    -------
+    E_bad : (k, 2) ndarray of int64
+        Offending edges (sorted rows), empty (0, 2) for an edge-manifold mesh.
+
+    Examples
+    --------
+    >>> nonmanifold_edges([[0, 2, 1], [0, 3, 1], [1, 4, 0]]).tolist()
+    [[0, 1]]
+    """
+    F = _faces(F)
+    E, fe = _edge_map(F)
+    cnt = np.bincount(fe.ravel(), minlength=E.shape[0])
+    return E[cnt > 2]
+
+
+def _fans_per_vertex(F: np.ndarray, fe: np.ndarray, n_edges: int) -> np.ndarray:
+    """Number of edge-connected fans of faces around each vertex, shape (n,)."""
+    m = F.shape[0]
+    n = int(F.max()) + 1
+    # corner id c = 3 f + k sits at vertex F[f, k]; edge fe[f, k] joins corners k and k+1
+    corner_a = np.arange(3 * m)                                   # corner k of face f
+    corner_b = (3 * np.arange(m)[:, None] + np.array([1, 2, 0])).ravel()
+    ed = fe.ravel()
+    va, vb = F.ravel(), F[:, [1, 2, 0]].ravel()
+    # for each (edge, vertex) pair, link consecutive corners having that pair
+    key = np.concatenate([ed * 2 + (va > vb), ed * 2 + (vb > va)])   # which endpoint of the edge
+    cor = np.concatenate([corner_a, corner_b])
+    order = np.argsort(key, kind="stable")
+    ks, cs = key[order], cor[order]
+    same = ks[1:] == ks[:-1]
+    G = sp.csr_matrix((np.ones(int(same.sum())), (cs[:-1][same], cs[1:][same])), shape=(3 * m, 3 * m))
+    _, lab = _cc(G, directed=False)
+    pairs = np.unique(F.ravel() * (3 * m) + lab)
+    return np.bincount(pairs // (3 * m), minlength=n)
+
+
+def nonmanifold_vertices(F) -> np.ndarray:
+    """Vertices whose link is not a single path or cycle (§2.1.4).
+
+    Parameters
+    ----------
+    F : (m, 3) array_like of int
+
+    Returns
+    -------
+    idx : (k,) ndarray of int64
+        Sorted indices of the offending vertices: pinched vertices (their
+        faces form two or more fans) and endpoints of non-manifold edges.
+        Unreferenced vertices are not reported.
+
+    Notes
+    -----
+    A vertex is manifold iff the faces around it form one fan (closed: a
+    disk; open: a half-disk on the boundary).  Fans are the connected
+    components of the *corner graph* (corners at the vertex, joined when their
+    faces share an edge at it), computed for all vertices at once.
+
+    Examples
+    --------
+    >>> nonmanifold_vertices([[0, 1, 2], [0, 3, 4]]).tolist()   # two triangles touching at 0
+    [0]
+    """
+    F = _faces(F)
+    E, fe = _edge_map(F)
+    cnt = np.bincount(fe.ravel(), minlength=E.shape[0])
+    fans = _fans_per_vertex(F, fe, E.shape[0])
+    bad = fans > 1
+    bad[E[cnt > 2].ravel()] = True
+    return np.flatnonzero(bad).astype(np.int64)
+
+
+def is_edge_manifold(F) -> bool:
+    """True iff every edge has one or two incident faces (§2.1.4).
+
+    Examples
+    --------
+    >>> is_edge_manifold([[0, 2, 1], [0, 3, 1], [1, 4, 0]])
+    False
+    """
+    return nonmanifold_edges(F).shape[0] == 0
+
+
+def is_vertex_manifold(F) -> bool:
+    """True iff every referenced vertex has a single fan of faces (§2.1.4).
+
+    Examples
+    --------
+    >>> is_vertex_manifold([[0, 1, 2], [0, 3, 4]])
+    False
+    """
+    return nonmanifold_vertices(F).size == 0
+
+
+def check_manifold(F, *, name: str = "F") -> np.ndarray:
+    """Validate that ``F`` is a manifold triangle mesh (possibly with boundary).
+
+    Parameters
+    ----------
+    F : (m, 3) array_like of int
+    name : str
+        Argument name used in the error message.
+
+    Returns
+    -------
+    F : (m, 3) ndarray of int64
+        The validated faces.
+
+    Raises
+    ------
+    ValueError
+        Naming the non-manifold edges (more than two faces) or the
+        non-manifold vertices (pinched: several fans), at most 10 of each.
+
+    Examples
+    --------
+    >>> check_manifold([[0, 1, 2], [0, 3, 4]])
+    Traceback (most recent call last):
+        ...
+    ValueError: F: non-manifold vertex/vertices [0] (faces around them form more than one fan); expected a manifold mesh
+    """
+    F = as_faces(F, name=name)
+    _check_manifold_em(F, *_edge_map(F), name)
+    return F
+
+
+def _check_manifold_em(F, E, fe, name="F"):
+    cnt = np.bincount(fe.ravel(), minlength=E.shape[0])
+    if np.any(cnt > 2):
+        bad = E[cnt > 2]
+        raise ValueError(f"{name}: non-manifold edge(s) {bad[:10].tolist()} "
+                         f"(with {cnt[cnt > 2][:10].tolist()} faces); expected at most 2 faces per edge")
+    fans = _fans_per_vertex(F, fe, E.shape[0])
+    if np.any(fans > 1):
+        bad = np.flatnonzero(fans > 1)
+        raise ValueError(f"{name}: non-manifold vertex/vertices {bad[:10].tolist()} "
+                         "(faces around them form more than one fan); expected a manifold mesh")
+
+
+# ----------------------------------------------------------------------------- orientation
+
+def _orientation_cover(F: np.ndarray, name: str = "F", em=None):
+    """Labels of the orientation double cover: (plus_label (m,), minus_label (m,), fe, E)."""
+    E, fe = _edge_map(F) if em is None else em
+    cnt = np.bincount(fe.ravel(), minlength=E.shape[0])
+    if np.any(cnt > 2):
+        raise ValueError(f"{name}: non-manifold edge(s) {E[cnt > 2][:10].tolist()}; "
+                         "orientation is defined for edge-manifold meshes (<= 2 faces per edge)")
+    m = F.shape[0]
+    face = np.repeat(np.arange(m), 3)
+    forward = (F.ravel() < F[:, [1, 2, 0]].ravel())          # traverses edge as (lo, hi)?
+    order = np.argsort(fe.ravel(), kind="stable")
+    es, fs, ds = fe.ravel()[order], face[order], forward[order]
+    pair = np.flatnonzero(es[1:] == es[:-1])
+    f, g = fs[pair], fs[pair + 1]
+    consistent = ds[pair] != ds[pair + 1]                      # opposite directions: consistent
+    # nodes: f (face kept) and f + m (face flipped)
+    r = np.concatenate([np.where(consistent, f, f), np.where(consistent, f + m, f + m)])
+    c = np.concatenate([np.where(consistent, g, g + m), np.where(consistent, g + m, g)])
+    G = sp.csr_matrix((np.ones(r.size), (r, c)), shape=(2 * m, 2 * m))
+    _, lab = _cc(G, directed=False)
+    return lab[:m], lab[m:], fe, E
+
+
+def inconsistent_edges(F) -> np.ndarray:
+    """Interior edges traversed in the *same* direction by both of their faces (§2.1.6).
+
+    Parameters
+    ----------
+    F : (m, 3) array_like of int
+
+    Returns
+    -------
+    E_bad : (k, 2) ndarray of int64
+        Sorted rows; empty iff the mesh is consistently oriented (edges with
+        more than two faces are not considered, see :func:`nonmanifold_edges`).
+
+    Examples
+    --------
+    >>> inconsistent_edges([[0, 1, 2], [0, 1, 3]]).tolist()
+    [[0, 1]]
+    """
+    F = _faces(F)
+    return _inconsistent_em(F, *_edge_map(F))
+
+
+def _inconsistent_em(F, E, fe):
+    cnt = np.bincount(fe.ravel(), minlength=E.shape[0])
+    forward = (F.ravel() < F[:, [1, 2, 0]].ravel()).astype(np.int64)
+    n_fwd = np.bincount(fe.ravel(), weights=forward, minlength=E.shape[0])
+    bad = (cnt == 2) & (n_fwd != 1)
+    return E[bad]
+
+
+def is_oriented(F) -> bool:
+    """True iff every interior edge is traversed in opposite directions by its two faces (§2.1.6).
+
+    Examples
+    --------
+    >>> is_oriented([[0, 1, 2], [1, 0, 3]]), is_oriented([[0, 1, 2], [0, 1, 3]])
+    (True, False)
+    """
+    return inconsistent_edges(F).shape[0] == 0
+
+
+def is_orientable(F) -> bool:
+    """True iff the faces can be oriented consistently (§2.1.6).
+
+    Parameters
+    ----------
+    F : (m, 3) array_like of int
+
+    Returns
+    -------
+    bool
+
+    Raises
+    ------
+    ValueError
+        For a non-edge-manifold mesh (names the edges).
+
+    Notes
+    -----
+    Two faces sharing an edge are consistently oriented iff they traverse the
+    edge in opposite directions.  The mesh is orientable iff, in the
+    orientation double cover (two copies per face, "kept" and "flipped"),
+    no face is connected to its own flipped copy.
+
+    Examples
+    --------
+    >>> is_orientable([[0, 1, 2], [0, 1, 3]])      # inconsistent but orientable
+    True
+    """
+    F = _faces(F)
+    plus, minus, _, _ = _orientation_cover(F)
+    return bool(np.all(plus != minus))
+
+
+def orient(F) -> np.ndarray:
+    """Consistently oriented copy of ``F`` (§2.1.6).
+
+    Parameters
+    ----------
+    F : (m, 3) array_like of int
+
+    Returns
+    -------
+    F_oriented : (m, 3) ndarray of int64
+        Faces flipped (two corners swapped) where needed so that every
+        interior edge is traversed in opposite directions by its two faces.
+        In each connected component the first face keeps its orientation.
+
+    Raises
+    ------
+    ValueError
+        If a component is non-orientable (names a witness face) or an edge
+        has more than two faces.
+
+    Notes
+    -----
+    Equivalent to a breadth-first search over the faces flipping each
+    neighbour that is inconsistent with the face it was reached from;
+    computed at once with connected components of the orientation double
+    cover.  The orientation of closed components is *not* made outward;
+    that needs geometry (e.g. the sign of the enclosed volume).
+
+    Examples
+    --------
+    >>> orient([[0, 1, 2], [0, 1, 3]]).tolist()
+    [[0, 1, 2], [0, 3, 1]]
+    """
+    F = _faces(F)
+    cover = _orientation_cover(F)
+    plus, minus = cover[0], cover[1]
+    if np.any(plus == minus):
+        f = int(np.flatnonzero(plus == minus)[0])
+        c, lab = _components(F, cover[2], cover[3].shape[0])
+        raise ValueError(f"F: component {int(lab[f])} is not orientable (e.g. face {f} = {F[f].tolist()} "
+                         "is reached with both orientations around a closed path, as on a Möbius strip); "
+                         "expected an orientable mesh")
+    plus, minus, fe, E = cover
+    _, lab = _components(F, fe, E.shape[0])
+    _, first = np.unique(lab, return_index=True)
+    keep_label = plus[first][lab]                   # cover component of the root's "kept" copy
+    flip = plus != keep_label
+    out = F.copy()
+    out[flip] = out[flip][:, [0, 2, 1]]
+    return out
+
+
+# ----------------------------------------------------------------------------- Euler
+
+def euler_characteristic(F) -> int:
+    """Euler characteristic :math:`\\chi = v - e + f` (§2.1.8).
+
+    Parameters
+    ----------
+    F : (m, 3) array_like of int
+
+    Returns
+    -------
+    chi : int
+        With ``v`` the number of vertices referenced by ``F`` (unreferenced
+        vertices are ignored), ``e`` the number of unique edges, ``f = m``.
+
+    Notes
+    -----
+    Euler–Poincaré: for an orientable manifold mesh
+    :math:`\\chi = 2(c - g) - b`.
+
+    References
+    ----------
+    M. Botsch et al., *Polygon Mesh Processing*, §1.3.
+
+    Examples
+    --------
+    >>> euler_characteristic([[0, 1, 2], [0, 2, 3]])
+    1
+    """
+    F = _faces(F)
+    E, _ = _edge_map(F)
+    v = np.count_nonzero(np.bincount(F.ravel()))        # referenced vertices only
+    return int(v - E.shape[0] + F.shape[0])
+
+
+def topology(F) -> dict:
+    """Summary ``{v, e, f, chi, c, b, manifold, orientable, genus}`` of a mesh (§2.1.7–2.1.8).
+
+    ``genus`` is None when it is undefined (non-manifold or non-orientable).
+
+    Examples
+    --------
+    >>> t = topology([[0, 1, 2], [0, 2, 3]])
+    >>> t["chi"], t["b"], t["genus"]
+    (1, 1, 0)
+    """
+    F = _faces(F)
+    E, fe = _edge_map(F)
+    cnt = np.bincount(fe.ravel(), minlength=E.shape[0])
+    v, e, f = int(np.unique(F).size), int(E.shape[0]), int(F.shape[0])
+    c, _ = connected_components(F)
+    manifold = bool(np.all(cnt <= 2) and np.all(_fans_per_vertex(F, fe, E.shape[0]) <= 1))
+    orientable = bool(is_orientable(F)) if np.all(cnt <= 2) else False
+    b = len(boundary_loops(F)) if manifold else None
+    g = genus(F) if (manifold and orientable) else None
+    return dict(v=v, e=e, f=f, chi=v - e + f, c=c, b=b, manifold=manifold,
+                orientable=orientable, genus=g)
+
+
+def genus(F) -> int:
+    """Genus ``g`` from Euler–Poincaré :math:`\\chi = 2(c - g) - b` (§2.1.7–2.1.8).
+
+    Parameters
+    ----------
+    F : (m, 3) array_like of int
+
+    Returns
+    -------
+    g : int
+        Total genus (sum over the components): :math:`g = (2c - b - \\chi)/2`.
+
+    Raises
+    ------
+    ValueError
+        If the mesh is non-manifold (names the elements) or non-orientable
+        (the formula holds for orientable surfaces only).
+
+    Notes
+    -----
+    ``c`` connected components, ``b`` boundary loops.  A torus has
+    :math:`\\chi = 0, c = 1, b = 0 \\Rightarrow g = 1`.
+
+    References
+    ----------
+    M. Botsch et al., *Polygon Mesh Processing*, §1.3, eq. (1.2).
+
+    Examples
+    --------
+    >>> genus([[0, 1, 2], [0, 2, 3]])
+    0
+    """
+    F = _faces(F)
+    em = _edge_map(F)
+    _check_manifold_em(F, *em)
+    plus, minus, fe, E = _orientation_cover(F, em=em)
+    if np.any(plus == minus):
+        f = int(np.flatnonzero(plus == minus)[0])
+        raise ValueError(f"F: the mesh is non-orientable (witness face {f}); the genus formula "
+                         "chi = 2(c - g) - b holds for orientable meshes only")
+    chi = int(np.count_nonzero(np.bincount(F.ravel())) - E.shape[0] + F.shape[0])
+    c, _ = _components(F, fe, E.shape[0])
+    b = _count_boundary_loops(F, E, fe)
+    twice = 2 * c - b - chi
+    return int(twice // 2)
