@@ -225,6 +225,8 @@ class MLSImplicit:
         Support/width :math:`h` of the weight function (default: 3× the mean
         spacing); widened where needed to reach the ``neighbours``-th constraint.
     degree : {0, 1, 2}
+        Default 1: degree 2 is more accurate on clean samples but on noisy scans
+        fits the noise and adds spurious small sheets near the surface.
     weight : {"wendland", "gaussian"}
         :math:`\theta(r) = (1 - r/h)^4_+(4r/h + 1)` (compact support) or
         :math:`e^{-(r/h)^2}` (global, evaluated on the nearest neighbours).
@@ -235,8 +237,9 @@ class MLSImplicit:
 
     Notes
     -----
-    Far from the data (no constraint inside the support) the fit is undefined;
-    there :math:`F` falls back to the tangent-plane distance, so it is never NaN.
+    Far from the data (no constraint within ``3 radius``) the fit is unreliable and a
+    polynomial would extrapolate wildly (spurious sheets); there :math:`F` falls
+    back to the tangent-plane distance, so it is never NaN.
 
     References
     ----------
@@ -245,7 +248,7 @@ class MLSImplicit:
     rendering point set surfaces", IEEE TVCG 2003.
     """
 
-    def __init__(self, P, N, *, radius: float | None = None, degree: int = 2, weight: str = "wendland",
+    def __init__(self, P, N, *, radius: float | None = None, degree: int = 1, weight: str = "wendland",
                  neighbours: int = 30, epsilon: float | None = None):
         P, N = _points_normals(P, N)
         self.degree = as_nonnegative_int(degree, name="degree", maximum=2)
@@ -292,7 +295,8 @@ class MLSImplicit:
         BtW = B.transpose(0, 2, 1) * w[:, None, :]
         A = BtW @ B + 1e-10 * np.eye(m)
         rhs = BtW @ self.values[j][..., None]
-        enough = (w > 0).sum(axis=1) >= m
+        # beyond the support of every constraint there is no data to fit: fall back
+        enough = ((w > 0).sum(axis=1) >= m) & (dist[:, 0] <= 3.0 * self.radius)
         val = np.empty(len(X))
         if enough.any():
             val[enough] = np.linalg.solve(A[enough], rhs[enough])[:, 0, 0]

@@ -60,8 +60,9 @@ def test_mls_degree_improves_accuracy(sphere_samples):
 def test_reconstruct_sphere(sphere_samples, method):
     V, F = reconstruct(sphere_samples, sphere_samples, method=method, resolution=24)
     assert euler_characteristic(F) == 2 and is_edge_manifold(F)
-    tol = {"mls": 0.05, "rbf": 0.03, "tangent_plane": 0.08}[method]
-    assert np.abs(np.linalg.norm(V, axis=1) - 1).max() < tol
+    err = np.abs(np.linalg.norm(V, axis=1) - 1)           # 300 samples: spacing ~0.2
+    tol = {"mls": 0.08, "rbf": 0.03, "tangent_plane": 0.08}[method]
+    assert err.max() < tol and np.median(err) < 0.02
 
 
 def test_range_image_mesh_drops_jumps_and_holes():
