@@ -1,0 +1,163 @@
+r"""Approximating the cut locus from a distance field (course notes §14.2–14.3).
+
+The cut locus of a source is the set of points reached by more than one
+shortest path; the distance field is smooth everywhere except there, where it
+has a *ridge*: the fronts coming from the two (or more) shortest paths meet
+and the gradient jumps.
+
+Method (works with any per-vertex distance field — graph, fast marching,
+heat or exact): interpolate :math:`u` linearly on each face, so that each face
+has a constant gradient :math:`\nabla u_f`.  For an interior edge :math:`e`
+between faces :math:`f` and :math:`g`, let :math:`n_f` be the unit vector in
+the plane of :math:`f`, perpendicular to :math:`e` and pointing out of
+:math:`f` (across :math:`e`), and :math:`n_g` likewise for :math:`g`.  Both
+fronts run *into* the edge exactly when
+
+.. math:: s_e = \min\left(\frac{\nabla u_f\cdot n_f}{\|\nabla u_f\|},
+                         \frac{\nabla u_g\cdot n_g}{\|\nabla u_g\|}\right) > 0,
+
+i.e. the distance increases towards :math:`e` from both sides (on a smooth
+part of the field one side decreases).  :math:`s_e` is the cosine of the
+angle between each front's direction and the edge normal; edges with
+:math:`s_e >` ``threshold`` are reported.  The cut locus is drawn through
+them by the dual segments joining the two face centroids.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .._validate import as_field, as_positive, check_mesh
+from .polyhedral import MeshTopology
+
+__all__ = ["CutLocus", "cut_locus", "face_gradients"]
+
+
+@dataclass(frozen=True)
+class CutLocus:
+    """Edges crossed by the cut locus.
+
+    Attributes
+    ----------
+    edges : (k, 2) ndarray of int64
+        Mesh edges (sorted vertex pairs) crossed by the ridge.
+    strength : (k,) ndarray of float
+        :math:`s_e \\in (0, 1]` for those edges (1: fronts meet head on).
+    segments : (k, 2, 3) ndarray of float
+        Dual segments (centroid of one face to the centroid of the other) to draw.
+    vertex_score : (n,) ndarray of float
+        Largest strength of an incident reported edge (0 elsewhere), for colouring.
+    """
+
+    edges: np.ndarray
+    strength: np.ndarray
+    segments: np.ndarray
+    vertex_score: np.ndarray
+
+
+def face_gradients(V, F, u) -> np.ndarray:
+    r"""Gradient of the piecewise-linear interpolation of ``u`` on every face.
+
+    Parameters
+    ----------
+    V : (n, 3) array_like of float
+    F : (m, 3) array_like of int
+    u : (n,) array_like of float
+
+    Returns
+    -------
+    G : (m, 3) ndarray of float
+        :math:`\nabla u_f = \frac{1}{2A_f}\sum_i u_i\, (N_f \times e_i)` with
+        :math:`e_i` the edge opposite corner :math:`i` (counter-clockwise); zero
+        on degenerate faces.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> V = np.array([[0., 0, 0], [1, 0, 0], [0, 1, 0]]); F = np.array([[0, 1, 2]])
+    >>> face_gradients(V, F, V[:, 0]).round(12).tolist()
+    [[1.0, 0.0, 0.0]]
+    """
+    V, F = check_mesh(V, F)
+    u = as_field(u, V.shape[0], name="u")
+    P = V[F]
+    N = np.cross(P[:, 1] - P[:, 0], P[:, 2] - P[:, 0])
+    dbl = np.linalg.norm(N, axis=1)
+    n = np.divide(N, dbl[:, None], out=np.zeros_like(N), where=dbl[:, None] > 0)
+    E = np.roll(P, -2, axis=1) - np.roll(P, -1, axis=1)      # edge opposite corner i
+    G = np.einsum("fi,fij->fj", u[F], np.cross(n[:, None, :], E))
+    return np.divide(G, dbl[:, None], out=np.zeros_like(G), where=dbl[:, None] > 0)
+
+
+def cut_locus(V, F, u, *, threshold: float = 0.25) -> CutLocus:
+    r"""Approximate the cut locus of a distance field as the edges where its fronts collide.
+
+    Parameters
+    ----------
+    V : (n, 3) array_like of float
+    F : (m, 3) array_like of int
+        A manifold mesh.
+    u : (n,) array_like of float
+        A distance field (any method); non-finite values are not allowed
+        (restrict to the reachable component first).
+    threshold : float, keyword-only
+        Minimal strength :math:`s_e` in ``[0, 1)`` (see the module notes).
+        Small values also report nearly parallel fronts (near the ends of
+        cut-locus branches) and noise of inaccurate fields.
+
+    Returns
+    -------
+    CutLocus
+
+    Notes
+    -----
+    :math:`s_e = \min(\hat g_f\cdot n_f,\ \hat g_g\cdot n_g)` with
+    :math:`\hat g = \nabla u/\|\nabla u\|`; for a field with a single
+    smooth front through :math:`e`, :math:`\hat g_f \approx \hat g_g` (after
+    unfolding) and :math:`n_f = -n_g`, so :math:`s_e \le 0`.
+
+    References
+    ----------
+    Course notes §14.3; F.-E. Wolter, "Cut locus and medial axis in global
+    shape interrogation and representation", MIT Sea Grant report, 1993.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from geomlab.meshgen import icosphere
+    >>> V, F = icosphere(3)
+    >>> u = np.arccos(np.clip(V @ V[0], -1, 1))           # great-circle distance from vertex 0
+    >>> cl = cut_locus(V, F, u)
+    >>> bool(np.all(cl.segments.mean(axis=1) @ V[0] < -0.9))   # only near the antipode
+    True
+    """
+    V, F = check_mesh(V, F)
+    u = as_field(u, V.shape[0], name="u")
+    threshold = as_positive(threshold, name="threshold", allow_zero=True)
+    if threshold >= 1:
+        raise ValueError(f"threshold: got {threshold}; expected a number in [0, 1)")
+    topo = MeshTopology(F, V.shape[0])
+    G = face_gradients(V, F, u)
+    gn = np.linalg.norm(G, axis=1, keepdims=True)
+    Gh = np.divide(G, gn, out=np.zeros_like(G), where=gn > 0)
+    inner = np.flatnonzero(topo.edge_faces[:, 1] >= 0)
+    E = topo.edges[inner]
+    f, g = topo.edge_faces[inner, 0], topo.edge_faces[inner, 1]
+    C = V[F].mean(axis=1)
+
+    def out_normal(face):
+        a, b = V[E[:, 0]], V[E[:, 1]]
+        t = b - a
+        t = t / np.linalg.norm(t, axis=1, keepdims=True)
+        r = a - C[face]                                 # from the face centroid to the edge
+        nrm = r - np.einsum("ij,ij->i", r, t)[:, None] * t
+        L = np.linalg.norm(nrm, axis=1, keepdims=True)
+        return np.divide(nrm, L, out=np.zeros_like(nrm), where=L > 0)
+
+    s = np.minimum(np.einsum("ij,ij->i", Gh[f], out_normal(f)),
+                   np.einsum("ij,ij->i", Gh[g], out_normal(g)))
+    keep = s > threshold
+    score = np.zeros(V.shape[0])
+    np.maximum.at(score, E[keep].ravel(), np.repeat(s[keep], 2))
+    return CutLocus(E[keep], s[keep], np.stack([C[f[keep]], C[g[keep]]], axis=1), score)
