@@ -126,8 +126,11 @@ def as_faces(F, *, n_vertices: int | None = None, name: str = "F", allow_empty: 
             f, c = np.argwhere(A >= n_vertices)[0]
             raise ValueError(f"{name}: vertex index {A[f, c]} (face {f}) is out of range; "
                              f"expected indices in [0, {n_vertices}) for {n_vertices} vertices")
-        S = np.sort(A, axis=1)
-        rep = np.any(S[:, 1:] == S[:, :-1], axis=1)
+        if degree == 3:                       # cheaper than sorting every row
+            rep = (A[:, 0] == A[:, 1]) | (A[:, 1] == A[:, 2]) | (A[:, 0] == A[:, 2])
+        else:
+            S = np.sort(A, axis=1)
+            rep = np.any(S[:, 1:] == S[:, :-1], axis=1)
         if rep.any():
             f = int(np.flatnonzero(rep)[0])
             raise ValueError(f"{name}: face {f} = {A[f].tolist()} repeats a vertex; "
