@@ -1,0 +1,138 @@
+"""Tests of the heat method (geomlab.geodesics.heat, §15.4.4)."""
+import numpy as np
+import pytest
+
+from geomlab.geodesics.heat import HeatSolver, face_gradient, heat_distance, vertex_divergence
+from geomlab.laplacian import cotan_laplacian
+from geomlab.meshgen import defect_nonmanifold_edge, disk, icosphere
+from geomlab.meshpoint import MeshPoint
+
+
+def great_circle(V, p):
+    p = p / np.linalg.norm(p)
+    return np.arccos(np.clip(V @ p / np.linalg.norm(V, axis=1), -1, 1))
+
+
+@pytest.fixture(scope="module")
+def sphere():
+    V, F = icosphere(5)                     # 20480 faces, unit sphere
+    return V, F, HeatSolver(V, F)
+
+
+def test_sphere_great_circle_within_one_percent(sphere):
+    V, F, H = sphere
+    for s in (0, 17, 1234):
+        d = H.distance(s)
+        ex = great_circle(V, V[s])
+        far = ex > 0
+        rel = np.abs(d - ex)[far] / ex[far]
+        assert rel.mean() < 0.01
+        assert abs(d[s]) < 1e-12
+
+
+def test_one_off_equals_solver(sphere):
+    V, F, H = sphere
+    assert np.allclose(heat_distance(V, F, 5), H.distance(5))
+
+
+def test_gradient_divergence_adjoint_gives_laplacian():
+    V, F = icosphere(2)
+    rng = np.random.default_rng(0)
+    u = rng.normal(size=len(V))
+    assert np.allclose(vertex_divergence(V, F, face_gradient(V, F, u)), cotan_laplacian(V, F) @ u)
+    # gradient of a linear function on a flat mesh is exact
+    Vd, Fd = disk(6, 12)
+    g = face_gradient(Vd, Fd, 2 * Vd[:, 0] - Vd[:, 1])
+    assert np.allclose(g, [2, -1, 0])
+
+
+def test_meshpoint_source_inside_face(sphere):
+    V, F, H = sphere
+    f = 100
+    mp = MeshPoint(f, (0.2, 0.3, 0.5))
+    p = np.array(mp.bary) @ V[F[f]]
+    d = H.distance(mp)
+    ex = great_circle(V, p)
+    assert np.mean(np.abs(d - ex)[ex > 0.2] / ex[ex > 0.2]) < 0.01
+    # the corners of the source face agree (on average) with the in-face distance
+    near = np.linalg.norm(V[F[f]] - p, axis=1)
+    assert abs(np.array(mp.bary) @ (d[F[f]] - near)) < 1e-12
+    # a MeshPoint at a vertex corner gives the vertex result
+    b = np.zeros(3); b[1] = 1
+    assert np.allclose(H.distance(MeshPoint(f, b)), H.distance(int(F[f, 1])))
+
+
+def test_multiple_sources_is_min(sphere):
+    V, F, H = sphere
+    d = H.distance([0, 50])
+    ex = np.minimum(great_circle(V, V[0]), great_circle(V, V[50]))
+    assert np.mean(np.abs(d - ex)) < 0.01
+
+
+def test_flat_disk_with_boundary_average_beats_neumann():
+    V, F = disk(20, 48)
+    c = int(np.argmin(np.linalg.norm(V - [0.6, 0, 0], axis=1)))   # off-centre: the boundary matters
+    ex = np.linalg.norm(V - V[c], axis=1)
+    errs = {}
+    for bc in ("average", "neumann", "dirichlet"):
+        d = heat_distance(V, F, c, boundary=bc)
+        errs[bc] = np.abs(d - ex)[ex > 0].mean()
+    assert errs["average"] < 0.012
+    assert errs["average"] < 0.5 * min(errs["neumann"], errs["dirichlet"])   # Crane et al. §3.3
+
+
+def test_disconnected_component_is_inf_not_nan():
+    V1, F1 = icosphere(2)
+    V = np.concatenate([V1, V1 + [3, 0, 0]])
+    F = np.concatenate([F1, F1 + len(V1)])
+    d = HeatSolver(V, F).distance(0)
+    assert not np.any(np.isnan(d))
+    assert np.all(np.isinf(d[len(V1):]))
+    assert np.all(np.isfinite(d[:len(V1)]))
+
+
+def test_set_t_equals_constructor_t_and_default_is_h2():
+    V, F = icosphere(3)
+    H = HeatSolver(V, F)
+    E = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
+    E = np.unique(np.sort(E, axis=1), axis=0)
+    h = np.linalg.norm(V[E[:, 0]] - V[E[:, 1]], axis=1).mean()
+    assert np.isclose(H.t, h ** 2)
+    d1 = H.distance(0)
+    H.set_t(30 * H.t)
+    d2 = H.distance(0)
+    assert not np.allclose(d1, d2)
+    assert np.allclose(d2, HeatSolver(V, F, t=30 * h ** 2).distance(0))
+
+
+@pytest.mark.parametrize("t", [0, -1.0, np.nan, "a"])
+def test_bad_t(t):
+    V, F = icosphere(1)
+    with pytest.raises(ValueError, match="t"):
+        HeatSolver(V, F, t=t)
+
+
+def test_bad_sources():
+    V, F = icosphere(1)
+    H = HeatSolver(V, F)
+    with pytest.raises(ValueError, match="out of range"):
+        H.distance(len(V))
+    with pytest.raises(ValueError, match="out of range"):
+        H.distance(MeshPoint(len(F), (1, 0, 0)))
+    with pytest.raises(ValueError, match="sums to"):
+        H.distance(MeshPoint(0, (0.5, 0.2, 0.2)))
+    with pytest.raises(ValueError, match="empty"):
+        H.distance([])
+    with pytest.raises(ValueError, match="boundary"):
+        HeatSolver(V, F, boundary="robin")
+
+
+def test_nonmanifold_rejected():
+    V, F = defect_nonmanifold_edge()
+    with pytest.raises(ValueError, match="non-manifold"):
+        HeatSolver(V, F)
+
+
+def test_backend_is_reported():
+    V, F = icosphere(1)
+    assert HeatSolver(V, F).backend in ("cholespy", "scipy-splu")
