@@ -33,6 +33,7 @@ __all__ = [
     "hat_function",
     "hat_gradients",
     "face_gradient",
+    "vertex_divergence",
     "dirichlet_energy",
     "solve_poisson",
     "harmonic",
@@ -250,6 +251,52 @@ def face_gradient(V, F, u) -> np.ndarray:
     u = as_field(u, V.shape[0], name="u")
     G, _ = _hat_gradients(V, F)
     return np.einsum("fcx,fc->fx", G, u[F])
+
+
+def vertex_divergence(V, F, X) -> np.ndarray:
+    r"""Integrated divergence of a per-face vector field, one value per vertex (§9.6, §15.4.4).
+
+    Parameters
+    ----------
+    V : (n, 3) ndarray of float
+    F : (m, 3) ndarray of int
+    X : (m, 3) ndarray of float
+        One tangent vector per face.
+
+    Returns
+    -------
+    div : (n,) ndarray of float
+        :math:`(\nabla\cdot X)_i = -\sum_{f\ni i} A_f\,\nabla B_i\cdot X_f`
+        (the negative adjoint of the gradient, equal to
+        :math:`\tfrac12\sum_{f\ni i}(\cot\theta_1\,e_1\cdot X_f + \cot\theta_2\,e_2\cdot X_f)`),
+        so that ``vertex_divergence(V, F, face_gradient(V, F, u)) == cotan_laplacian(V, F) @ u``.
+        The array form of :func:`geomlab.laplacian.divergence`.
+
+    References
+    ----------
+    K. Crane, C. Weischedel, M. Wardetzky, "Geodesics in Heat", ACM TOG 32(5), 2013, §3.2.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from geomlab.laplacian import cotan_laplacian
+    >>> V = np.array([[0., 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0.2]]); F = np.array([[0, 1, 2], [1, 3, 2]])
+    >>> u = np.array([0., 1, 3, 2])
+    >>> bool(np.allclose(vertex_divergence(V, F, face_gradient(V, F, u)), cotan_laplacian(V, F) @ u))
+    True
+    """
+    V, F = check_mesh(V, F)
+    X = as_points(X, name="X", dim=3)
+    if X.shape[0] != F.shape[0]:
+        raise ValueError(f"X: expected one vector per face, shape ({F.shape[0]}, 3), got {X.shape}")
+    G, A = _hat_gradients(V, F)
+    return _divergence(G, A, F, X, V.shape[0])
+
+
+def _divergence(G, A, F, X, n):
+    """``vertex_divergence`` from precomputed hat gradients ``G`` (m, 3, 3) and areas ``A`` (m,)."""
+    w = -A[:, None] * np.einsum("fic,fc->fi", G, X)
+    return np.bincount(F.ravel(), weights=w.ravel(), minlength=n)
 
 
 def dirichlet_energy(V, F, u) -> float:

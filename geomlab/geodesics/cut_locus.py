@@ -29,6 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._validate import as_field, as_positive, check_mesh
+from ..functions import face_gradient
 from .polyhedral import MeshTopology
 
 __all__ = ["CutLocus", "cut_locus", "face_gradients"]
@@ -56,38 +57,7 @@ class CutLocus:
     vertex_score: np.ndarray
 
 
-def face_gradients(V, F, u) -> np.ndarray:
-    r"""Gradient of the piecewise-linear interpolation of ``u`` on every face.
-
-    Parameters
-    ----------
-    V : (n, 3) array_like of float
-    F : (m, 3) array_like of int
-    u : (n,) array_like of float
-
-    Returns
-    -------
-    G : (m, 3) ndarray of float
-        :math:`\nabla u_f = \frac{1}{2A_f}\sum_i u_i\, (N_f \times e_i)` with
-        :math:`e_i` the edge opposite corner :math:`i` (counter-clockwise); zero
-        on degenerate faces.
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> V = np.array([[0., 0, 0], [1, 0, 0], [0, 1, 0]]); F = np.array([[0, 1, 2]])
-    >>> face_gradients(V, F, V[:, 0]).round(12).tolist()
-    [[1.0, 0.0, 0.0]]
-    """
-    V, F = check_mesh(V, F)
-    u = as_field(u, V.shape[0], name="u")
-    P = V[F]
-    N = np.cross(P[:, 1] - P[:, 0], P[:, 2] - P[:, 0])
-    dbl = np.linalg.norm(N, axis=1)
-    n = np.divide(N, dbl[:, None], out=np.zeros_like(N), where=dbl[:, None] > 0)
-    E = np.roll(P, -2, axis=1) - np.roll(P, -1, axis=1)      # edge opposite corner i
-    G = np.einsum("fi,fij->fj", u[F], np.cross(n[:, None, :], E))
-    return np.divide(G, dbl[:, None], out=np.zeros_like(G), where=dbl[:, None] > 0)
+face_gradients = face_gradient      # the per-face gradient of geomlab.functions (kept under this name)
 
 
 def cut_locus(V, F, u, *, threshold: float = 0.25) -> CutLocus:

@@ -21,8 +21,8 @@ import numpy as np
 import scipy.sparse as sp
 
 from .._validate import as_choice, as_positive
-from ..ddg import face_areas, face_normals
-from ..laplacian import cotan_laplacian, mass_matrix
+from ..functions import _divergence, face_gradient, vertex_divergence
+from ..laplacian import _hat_gradients, cotan_laplacian, mass_matrix
 from ._support import prepare_mesh
 
 __all__ = ["HeatSolver", "heat_distance", "face_gradient", "vertex_divergence"]
@@ -54,94 +54,6 @@ class _SPDSolver:
             self._chol.solve(b, x)
             return x
         return self._lu.solve(b)  # pragma: no cover
-
-
-# ----------------------------------------------------------------------------- gradient / divergence
-
-def _gradient_basis(V, F):
-    """``G[f, i] = N_f x e_i / (2 A_f)``: the gradient of the hat function of corner i, (m, 3, 3)."""
-    P = V[F]
-    E = np.roll(P, -2, axis=1) - np.roll(P, -1, axis=1)       # edge opposite corner i, CCW
-    N = face_normals(V, F)
-    A = face_areas(V, F)
-    inv = np.divide(1.0, 2.0 * A, out=np.zeros_like(A), where=A > 0)
-    return np.cross(N[:, None, :], E) * inv[:, None, None], A
-
-
-def face_gradient(V, F, u) -> np.ndarray:
-    r"""Gradient of a piecewise-linear function, one vector per face (§15.4.4).
-
-    Parameters
-    ----------
-    V : (n, 3) ndarray of float
-    F : (m, 3) ndarray of int
-    u : (n,) ndarray of float
-        Values at the vertices.
-
-    Returns
-    -------
-    g : (m, 3) ndarray of float
-        :math:`\nabla u|_f = \frac{1}{2A_f}\sum_i u_i\,(N_f \times e_i)` with
-        :math:`e_i` the edge opposite corner i (counter-clockwise); zero on
-        degenerate faces.
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> V = np.array([[0., 0, 0], [1, 0, 0], [0, 1, 0]]); F = np.array([[0, 1, 2]])
-    >>> face_gradient(V, F, V[:, 0])          # grad x = (1, 0, 0)
-    array([[1., 0., 0.]])
-    """
-    from .._validate import as_field, check_mesh
-    V, F = check_mesh(V, F)
-    u = as_field(u, V.shape[0], name="u")
-    G, _ = _gradient_basis(V, F)
-    return np.einsum("fi,fic->fc", u[F], G)
-
-
-def vertex_divergence(V, F, X) -> np.ndarray:
-    r"""Integrated divergence of a per-face vector field, one value per vertex (§15.4.4).
-
-    Parameters
-    ----------
-    V : (n, 3) ndarray of float
-    F : (m, 3) ndarray of int
-    X : (m, 3) ndarray of float
-        One tangent vector per face.
-
-    Returns
-    -------
-    div : (n,) ndarray of float
-        :math:`(\nabla\cdot X)_i = \tfrac12\sum_{f\ni i}\big(\cot\theta_1\,(e_1\cdot X_f)
-        + \cot\theta_2\,(e_2\cdot X_f)\big)`, the same as
-        :math:`-\sum_{f\ni i} A_f\,\nabla\varphi_i\cdot X_f` (the negative adjoint of the
-        gradient), so that ``vertex_divergence(face_gradient(u)) == cotan_laplacian @ u``.
-
-    References
-    ----------
-    K. Crane, C. Weischedel, M. Wardetzky, "Geodesics in Heat", ACM TOG 32(5), 2013, §3.2.
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> from geomlab.laplacian import cotan_laplacian
-    >>> V = np.array([[0., 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0.2]]); F = np.array([[0, 1, 2], [1, 3, 2]])
-    >>> u = np.array([0., 1, 3, 2])
-    >>> bool(np.allclose(vertex_divergence(V, F, face_gradient(V, F, u)), cotan_laplacian(V, F) @ u))
-    True
-    """
-    from .._validate import as_points, check_mesh
-    V, F = check_mesh(V, F)
-    X = as_points(X, name="X", dim=3)
-    if X.shape[0] != F.shape[0]:
-        raise ValueError(f"X: expected one vector per face, shape ({F.shape[0]}, 3), got {X.shape}")
-    G, A = _gradient_basis(V, F)
-    return _divergence(G, A, F, X, V.shape[0])
-
-
-def _divergence(G, A, F, X, n):
-    w = -A[:, None] * np.einsum("fic,fc->fi", G, X)
-    return np.bincount(F.ravel(), weights=w.ravel(), minlength=n)
 
 
 # ----------------------------------------------------------------------------- solver
@@ -214,7 +126,7 @@ class HeatSolver:
         self.h = topo.h
         self.t = self.h ** 2 if t is None else as_positive(t, name="t")
         self.boundary = boundary
-        self._G, self._A = _gradient_basis(V, F)
+        self._G, self._A = _hat_gradients(V, F)
         self._Lw = cotan_laplacian(V, F)
         self._M = mass_matrix(V, F, kind="barycentric")
         self._labels = topo.labels
