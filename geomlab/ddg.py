@@ -31,7 +31,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validate import as_choice, as_faces, as_nonnegative_int, check_mesh
+from ._validate import as_choice, check_mesh
 
 __all__ = [
     "COT_CLAMP",
@@ -321,13 +321,6 @@ def boundary_vertices(V, F) -> np.ndarray:
     return _boundary_and_check(F, V.shape[0])
 
 
-def _accumulate(F, W, n):
-    """Sum per-corner vectors ``W`` (m, 3, 3) onto vertices: (n, 3)."""
-    idx = F.ravel()
-    W = W.reshape(-1, 3)
-    return np.stack([np.bincount(idx, weights=W[:, k], minlength=n) for k in range(3)], axis=1)
-
-
 def vertex_normals(V, F, *, weighting: str = "angle") -> np.ndarray:
     r"""Unit vertex normals as weighted averages of the incident face normals (§8.3).
 
@@ -370,20 +363,25 @@ def vertex_normals(V, F, *, weighting: str = "angle") -> np.ndarray:
     """
     V, F = check_mesh(V, F)
     as_choice(weighting, ("angle", "area", "uniform"), name="weighting")
-    C = _face_cross(V, F)                              # 2 A_f n_f
-    if weighting == "area":
-        W = np.repeat(C[:, None, :], 3, axis=1)
+    n = V.shape[0]
+    Vt = np.ascontiguousarray(V.T)
+    X = [Vt[:, F[:, k]] for k in range(3)]                 # (3, m) corner positions
+    a, b = X[1] - X[0], X[2] - X[0]
+    C = np.stack([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+    if weighting != "area":                                # unit face normals (0 for degenerate faces)
+        ln = np.sqrt(C[0] * C[0] + C[1] * C[1] + C[2] * C[2])
+        np.divide(C, ln, out=C, where=ln > 0)
+        C[:, ln == 0] = 0.0
+    if weighting == "angle":
+        theta = _fast_corner_angles(V, F)
+        idx = F.ravel()
+        S = np.stack([np.bincount(idx, weights=(theta * C[c][:, None]).ravel(), minlength=n)
+                      for c in range(3)], axis=1)
     else:
-        nrm = np.linalg.norm(C, axis=1, keepdims=True)
-        Nf = np.divide(C, nrm, out=np.zeros_like(C), where=nrm > 0)
-        if weighting == "uniform":
-            W = np.repeat(Nf[:, None, :], 3, axis=1)
-        else:
-            W = _fast_corner_angles(V, F)[:, :, None] * Nf[:, None, :]
-    S = _accumulate(F, W, V.shape[0])
-    nrm = np.linalg.norm(S, axis=1, keepdims=True)
-    tiny = 1e-300
-    return np.divide(S, nrm, out=np.zeros_like(S), where=nrm > tiny)
+        S = np.stack([sum(np.bincount(F[:, k], weights=C[c], minlength=n) for k in range(3))
+                      for c in range(3)], axis=1)
+    nrm = np.sqrt(np.einsum("ij,ij->i", S, S))[:, None]
+    return np.divide(S, nrm, out=np.zeros_like(S), where=nrm > 1e-300)
 
 
 def _require_closed_oriented(F, n, *, name="F"):
@@ -508,8 +506,9 @@ def _safe_divide(num, den, what):
     bad = (den <= 0) & (np.abs(num) > 0)
     if bad.any():
         i = int(np.flatnonzero(bad)[0])
-        raise ValueError(f"V, F: vertex {i} has zero dual-cell area (all its faces are degenerate) "
-                         f"but a non-zero {what}; expected non-degenerate triangles around every vertex")
+        raise ValueError(f"V, F: vertex {i} has zero dual-cell area (all its faces are degenerate, or a "
+                         f"non-positive Voronoi area at obtuse triangles) but a non-zero {what}; expected "
+                         "non-degenerate triangles around every vertex (or area='mixed')")
     return np.divide(num, den, out=np.zeros_like(num), where=den > 0)
 
 
