@@ -157,15 +157,59 @@ def cotangents(V, F) -> np.ndarray:
     give ``±COT_CLAMP`` (or 0 where an edge has zero length) instead of inf/NaN.
     """
     V, F = check_mesh(V, F)
-    P = V[F]
-    a = np.roll(P, -1, axis=1) - P
-    b = np.roll(P, -2, axis=1) - P
-    dot = np.einsum("fij,fij->fi", a, b)
-    cross = np.linalg.norm(np.cross(a, b), axis=2)
+    return np.ascontiguousarray(_face_geometry(V, F)[3].T)
+
+
+def _face_geometry(V, F):
+    """Face geometry in corner-major layout, computed once from the edge vectors.
+
+    Returns ``FT`` (3, m) (the transposed faces), ``sq`` (3, m) squared length
+    of the edge opposite each corner, ``dbl`` (m,) twice the face area,
+    ``cot`` (3, m) cotangent of each corner angle and ``dot`` (3, m) the dot
+    product of the two edges at the corner.  ``cot_i = (l_j^2 + l_k^2 - l_i^2) / (4A)``
+    (law of cosines over twice the area), clamped like :func:`geomlab.ddg.cotangents`.
+    The coordinate-major layout keeps every operation on contiguous length-m arrays.
+    """
+    FT = np.ascontiguousarray(F.T)
+    Q = np.take(np.ascontiguousarray(V.T), FT, axis=1)          # (3 coords, 3 corners, m)
+    E = np.empty_like(Q)                                        # E[:, i] = edge opposite corner i
+    np.subtract(Q[:, 2], Q[:, 1], out=E[:, 0])
+    np.subtract(Q[:, 0], Q[:, 2], out=E[:, 1])
+    np.subtract(Q[:, 1], Q[:, 0], out=E[:, 2])
+    sq = E[0] * E[0] + E[1] * E[1] + E[2] * E[2]               # (3, m)
+    a, b = E[:, 2], E[:, 1]
+    cx = a[1] * b[2] - a[2] * b[1]
+    cy = a[2] * b[0] - a[0] * b[2]
+    cz = a[0] * b[1] - a[1] * b[0]
+    dbl = np.sqrt(cx * cx + cy * cy + cz * cz)                  # |e2 x e1| = 2A
+    dot = 0.5 * (sq[0] + sq[1] + sq[2]) - sq                     # a.b at each corner
     with np.errstate(divide="ignore", invalid="ignore"):
-        cot = dot / cross
-    cot = np.where(cross > 0, cot, np.sign(dot) * COT_CLAMP)
-    return np.clip(cot, -COT_CLAMP, COT_CLAMP)
+        cot = dot / dbl
+    good = dbl > 0
+    if not good.all():
+        bad = ~good
+        cot[:, bad] = np.sign(dot[:, bad]) * COT_CLAMP
+    np.clip(cot, -COT_CLAMP, COT_CLAMP, out=cot)
+    return FT, sq, dbl, cot, dot
+
+
+def _vertex_mass(FT, sq, dbl, cot, dot, n, kind):
+    """Dual-cell areas (n,) of the given kind from precomputed face geometry."""
+    area = 0.5 * dbl
+    if kind == "barycentric":
+        corner = np.broadcast_to(area / 3.0, (3, area.shape[0]))
+    else:
+        # corner i touches the edges opposite corners i+1 and i+2
+        c_sq = sq * cot
+        corner = (c_sq[[1, 2, 0]] + c_sq[[2, 0, 1]]) / 8.0
+        if kind == "mixed":
+            obtuse = dot < 0                              # angle > pi/2
+            any_obtuse = obtuse.any(axis=0)
+            if any_obtuse.any():
+                ob = obtuse[:, any_obtuse]
+                a = area[any_obtuse]
+                corner[:, any_obtuse] = np.where(ob, a / 2.0, a / 4.0)
+    return np.bincount(FT.ravel(), weights=np.ravel(corner), minlength=n)
 
 
 def vertex_areas(V, F, *, kind: str = "mixed") -> np.ndarray:
@@ -203,24 +247,7 @@ def vertex_areas(V, F, *, kind: str = "mixed") -> np.ndarray:
     """
     V, F = check_mesh(V, F)
     as_choice(kind, ("barycentric", "voronoi", "mixed"), name="kind")
-    n = V.shape[0]
-    area = face_areas(V, F)
-    if kind == "barycentric":
-        corner = np.repeat(area[:, None] / 3.0, 3, axis=1)
-    else:
-        E = _edge_vectors(V, F)
-        sq = np.einsum("fij,fij->fi", E, E)      # squared length of the edge opposite corner i
-        cot = cotangents(V, F)
-        # corner i touches the edges opposite corners i+1 and i+2
-        corner = (np.roll(sq, -1, axis=1) * np.roll(cot, -1, axis=1)
-                  + np.roll(sq, -2, axis=1) * np.roll(cot, -2, axis=1)) / 8.0
-        if kind == "mixed":
-            theta = corner_angles(V, F)
-            obtuse = theta > np.pi / 2
-            any_obtuse = obtuse.any(axis=1)
-            fallback = np.where(obtuse, area[:, None] / 2.0, area[:, None] / 4.0)
-            corner = np.where(any_obtuse[:, None], fallback, corner)
-    return np.bincount(F.ravel(), weights=corner.ravel(), minlength=n)
+    return _vertex_mass(*_face_geometry(V, F), V.shape[0], kind)
 
 
 def surface_area(V, F) -> float:

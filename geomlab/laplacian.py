@@ -42,7 +42,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from ._validate import as_choice, as_faces, check_mesh
-from .ddg import COT_CLAMP
+from .ddg import COT_CLAMP, _face_geometry, _vertex_mass
 
 __all__ = [
     "cotan_laplacian",
@@ -60,39 +60,6 @@ _KINDS = ("barycentric", "voronoi", "mixed")
 
 # ----------------------------------------------------------------------------- assembly helpers
 
-def _face_geometry(V, F):
-    """Face geometry in corner-major layout, computed once from the edge vectors.
-
-    Returns ``FT`` (3, m) (the transposed faces), ``sq`` (3, m) squared length
-    of the edge opposite each corner, ``dbl`` (m,) twice the face area,
-    ``cot`` (3, m) cotangent of each corner angle and ``dot`` (3, m) the dot
-    product of the two edges at the corner.  ``cot_i = (l_j^2 + l_k^2 - l_i^2) / (4A)``
-    (law of cosines over twice the area), clamped like :func:`geomlab.ddg.cotangents`.
-    The coordinate-major layout keeps every operation on contiguous length-m arrays.
-    """
-    FT = np.ascontiguousarray(F.T)
-    Q = np.take(np.ascontiguousarray(V.T), FT, axis=1)          # (3 coords, 3 corners, m)
-    E = np.empty_like(Q)                                        # E[:, i] = edge opposite corner i
-    np.subtract(Q[:, 2], Q[:, 1], out=E[:, 0])
-    np.subtract(Q[:, 0], Q[:, 2], out=E[:, 1])
-    np.subtract(Q[:, 1], Q[:, 0], out=E[:, 2])
-    sq = E[0] * E[0] + E[1] * E[1] + E[2] * E[2]               # (3, m)
-    a, b = E[:, 2], E[:, 1]
-    cx = a[1] * b[2] - a[2] * b[1]
-    cy = a[2] * b[0] - a[0] * b[2]
-    cz = a[0] * b[1] - a[1] * b[0]
-    dbl = np.sqrt(cx * cx + cy * cy + cz * cz)                  # |e2 x e1| = 2A
-    dot = 0.5 * (sq[0] + sq[1] + sq[2]) - sq                     # a.b at each corner
-    with np.errstate(divide="ignore", invalid="ignore"):
-        cot = dot / dbl
-    good = dbl > 0
-    if not good.all():
-        bad = ~good
-        cot[:, bad] = np.sign(dot[:, bad]) * COT_CLAMP
-    np.clip(cot, -COT_CLAMP, COT_CLAMP, out=cot)
-    return FT, sq, dbl, cot, dot
-
-
 def _symmetric_from_faces(FT, w, n) -> sp.csr_matrix:
     """CSR matrix with ``w[i, f]`` on edge (F[f,i+1], F[f,i+2]) (both directions), rows summing to 0.
 
@@ -109,25 +76,6 @@ def _symmetric_from_faces(FT, w, n) -> sp.csr_matrix:
     M = sp.coo_matrix((np.concatenate([wt, wt, d]),
                        (np.concatenate([I, J, ar]), np.concatenate([J, I, ar]))), shape=(n, n))
     return M.tocsr()
-
-
-def _vertex_mass(FT, sq, dbl, cot, dot, n, kind):
-    """Dual-cell areas (n,) of the given kind from precomputed face geometry."""
-    area = 0.5 * dbl
-    if kind == "barycentric":
-        corner = np.broadcast_to(area / 3.0, (3, area.shape[0]))
-    else:
-        # corner i touches the edges opposite corners i+1 and i+2
-        c_sq = sq * cot
-        corner = (c_sq[[1, 2, 0]] + c_sq[[2, 0, 1]]) / 8.0
-        if kind == "mixed":
-            obtuse = dot < 0                              # angle > pi/2
-            any_obtuse = obtuse.any(axis=0)
-            if any_obtuse.any():
-                ob = obtuse[:, any_obtuse]
-                a = area[any_obtuse]
-                corner[:, any_obtuse] = np.where(ob, a / 2.0, a / 4.0)
-    return np.bincount(FT.ravel(), weights=np.ravel(corner), minlength=n)
 
 
 def _diag(d) -> sp.csr_matrix:
