@@ -10,8 +10,9 @@ Gaussian, mean and principal curvatures, and the dual cells drawn as segments.
 Degenerate triangles
 --------------------
 Zero-area faces never produce NaN or inf: their normal is the zero vector,
-their area 0, and cotangents are clamped to ``[-COT_CLAMP, COT_CLAMP]``
-(angles within about 1e-6 rad of 0 or pi).  Functions that must divide by
+their area 0 and their cotangent weights 0; a nearly degenerate face has its
+three cotangents scaled together so that none exceeds ``COT_CLAMP`` (this keeps
+the cotangent Laplacian negative semi-definite, see :func:`cotangents`).  Functions that must divide by
 an area say how they guard it: :func:`gaussian_curvature` and
 :func:`mean_curvature` raise a ``ValueError`` naming the vertex when a
 vertex with non-zero curvature has a zero dual-cell area.
@@ -143,7 +144,7 @@ def corner_angles(V, F) -> np.ndarray:
 
 
 def cotangents(V, F) -> np.ndarray:
-    r"""Cotangent of every corner angle, clamped to ``±COT_CLAMP``.
+    r"""Cotangent of every corner angle, bounded by ``COT_CLAMP`` (see Notes).
 
     Returns
     -------
@@ -153,8 +154,12 @@ def cotangents(V, F) -> np.ndarray:
 
     Notes
     -----
-    :math:`\cot\theta = \frac{a\cdot b}{\|a\times b\|}`; faces of zero area
-    give ``±COT_CLAMP`` (or 0 where an edge has zero length) instead of inf/NaN.
+    :math:`\cot\theta = \frac{a\cdot b}{\|a\times b\|}`.  Degenerate faces never
+    give inf/NaN: a face of zero area gets cotangents 0 (it contributes nothing,
+    like its zero gradient), and a nearly degenerate face whose largest
+    |cotangent| exceeds ``COT_CLAMP`` has all three scaled by one common factor,
+    which keeps its Dirichlet form positive semi-definite (clamping each
+    cotangent on its own would not).
     """
     V, F = check_mesh(V, F)
     return np.ascontiguousarray(_face_geometry(V, F)[3].T)
@@ -184,12 +189,14 @@ def _face_geometry(V, F):
     dbl = np.sqrt(cx * cx + cy * cy + cz * cz)                  # |e2 x e1| = 2A
     dot = 0.5 * (sq[0] + sq[1] + sq[2]) - sq                     # a.b at each corner
     with np.errstate(divide="ignore", invalid="ignore"):
-        cot = dot / dbl
-    good = dbl > 0
-    if not good.all():
-        bad = ~good
-        cot[:, bad] = np.sign(dot[:, bad]) * COT_CLAMP
-    np.clip(cot, -COT_CLAMP, COT_CLAMP, out=cot)
+        cot = np.where(dbl > 0, dot / np.where(dbl > 0, dbl, 1.0), 0.0)
+    # A face's three cotangents define its Dirichlet form (positive semi-definite);
+    # clamping them one by one could make it indefinite, so nearly degenerate faces are
+    # scaled by one common factor, and zero-area faces get weight 0.
+    peak = np.abs(cot).max(axis=0)
+    big = peak > COT_CLAMP
+    if big.any():
+        cot[:, big] *= COT_CLAMP / peak[big]
     return FT, sq, dbl, cot, dot
 
 

@@ -24,12 +24,13 @@ i.e. the discrete version of :math:`\Delta = \operatorname{div}\nabla` and of
 
 Degenerate triangles
 --------------------
-No function here returns inf or NaN.  Cotangents of zero-area faces are
-clamped to ``±COT_CLAMP`` (exactly as :func:`geomlab.ddg.cotangents`), so
-``L_w`` stays finite (but badly conditioned); the gradient of a PL function
-on a zero-area face is defined as zero (such a face carries no area, so the
-Dirichlet energy ignores it — ``L_w = -G^T A G`` then holds only up to the
-clamped entries).  :func:`laplace_beltrami` needs ``M^{-1}`` and raises
+No function here returns inf or NaN.  Zero-area faces get cotangent weight
+0 and nearly degenerate faces have their three cotangents scaled together
+below ``COT_CLAMP`` (exactly as :func:`geomlab.ddg.cotangents`), so ``L_w``
+stays finite and negative semi-definite; the gradient of a PL function on a
+zero-area face is defined as zero (such a face carries no area, so the
+Dirichlet energy ignores it and ``L_w = -G^T A G`` holds; only scaled faces
+deviate).  :func:`laplace_beltrami` needs ``M^{-1}`` and raises
 ``ValueError`` when a vertex has zero dual area.
 
 Manifoldness is not required by these assemblies (they are sums over faces,

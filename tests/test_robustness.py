@@ -164,16 +164,6 @@ KNOWN_BUGS = {
     ("heat_distance", "unreferenced"):
         "heat: unreferenced vertices make M - tL_w singular; cholespy raises "
         "ValueError('Matrix is not positive definite!') which names neither the vertices nor the problem",
-    ("heat_distance", "degenerate"):
-        "heat: a zero-area 'cap' triangle (vertex on the opposite edge) gets clamped cotangents "
-        "(+1e6, +1e6, -1e6) which make L_w indefinite; Cholesky fails with "
-        "'Matrix is not positive definite!'",
-    ("implicit", "degenerate"):
-        "smoothing.implicit: same indefinite L_w from clamped cotangents of a zero-area cap; "
-        "'Matrix is not positive definite!'",
-    ("spectral", "degenerate"):
-        "smoothing.spectral: same indefinite L_w from clamped cotangents of a zero-area cap; "
-        "'Matrix is not positive definite!'",
     ("fast_marching", "degenerate"):
         "fast_marching: RuntimeWarning 'invalid value encountered in divide' from "
         "FastMarching._split (normalising the cross product of a zero-area face)",
@@ -407,9 +397,6 @@ def test_laplacian_needles_and_coincident_psd(mid):
     assert ok, (e, area)
 
 
-@pytest.mark.xfail(strict=True, reason="laplacian.cotan_laplacian: a zero-area 'cap' triangle gets cotangents "
-                   "clamped independently to (+1e6, +1e6, -1e6) (exact ratio is (1, 1, -1/2)), so the face's "
-                   "Dirichlet form is indefinite: -u^T L_w u < 0 for the linear function u = x")
 def test_laplacian_cap_triangle_psd(mid):
     V, F, _ = mid["degenerate"]
     ok, e, area = _linear_energy_ok(V, F)
