@@ -1,0 +1,1329 @@
+r"""Mesh parametrization (chapter 11): flattening a disk-like mesh onto the plane.
+
+A parametrization of a triangle mesh ``(V, F)`` with the topology of a disk is
+a per-vertex assignment ``UV`` (n, 2) such that the piecewise-linear map
+:math:`U: S \to \Omega \subset \mathbb R^2` (and its inverse
+:math:`P = U^{-1}` of the notes, §11.1) is a bijection: no triangle is
+flipped and the boundary is a simple closed polygon.
+
+Contents (course sections)
+--------------------------
+* §11.2 distortion: :func:`jacobians`, :func:`singular_values`,
+  :func:`distortion` (conformal, area, isometric, Sander stretch, MIPS,
+  symmetric Dirichlet), :func:`uv_signed_areas`, :func:`flipped`,
+  :func:`is_bijective`.
+* §11.3–11.4 fixed-boundary maps: :func:`map_boundary` (circle / square,
+  uniform or chord-length spacing), :func:`parametrization_weights`
+  (uniform = Tutte, cotan = harmonic, mean value = Floater 2003),
+  :func:`tutte`, :func:`harmonic`.
+* §11.5 free-boundary conformal maps: :func:`conformal_energy_matrix`,
+  :func:`conformal_energy`, :func:`lscm` (Lévy et al. 2002, two pinned
+  vertices), :func:`spectral_conformal` (Mullen et al. 2008).
+* §11.6 cutting closed meshes: :func:`cut_graph` (tree–cotree),
+  :func:`cut_mesh`, :func:`cut_to_disk`, :func:`seam_edges`.
+
+Orientation
+-----------
+Faces are counter-clockwise seen from outside, the boundary loop of
+:func:`geomlab.mesh.boundary_loops` runs with the surface on its left, and
+every method here maps that loop counter-clockwise, so a valid
+parametrization has *positive* signed UV areas (:func:`uv_signed_areas`).
+
+Linear systems are solved with the shared sparse Cholesky helper of
+:mod:`geomlab.smoothing` (cholespy when installed, else SuperLU) when they are
+symmetric, and with SuperLU (:func:`scipy.sparse.linalg.splu`) otherwise
+(mean-value weights).
+
+References
+----------
+M. Botsch, L. Kobbelt, M. Pauly, P. Alliez, B. Lévy, *Polygon Mesh
+Processing*, AK Peters 2010, chapter 5.
+K. Hormann, B. Lévy, A. Sheffer, "Mesh Parameterization: Theory and
+Practice", SIGGRAPH 2007 course notes.
+M. S. Floater, K. Hormann, "Surface Parameterization: a Tutorial and
+Survey", in *Advances in Multiresolution for Geometric Modelling*, 2005.
+"""
+from __future__ import annotations
+
+import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+from scipy.sparse.csgraph import connected_components, dijkstra, minimum_spanning_tree
+
+from ._validate import as_choice, as_indices, as_points, check_mesh
+from .laplacian import cotan_laplacian, uniform_laplacian
+
+__all__ = [
+    "DISTORTIONS",
+    "WEIGHTS",
+    "boundary_loop",
+    "map_boundary",
+    "parametrization_weights",
+    "tutte",
+    "harmonic",
+    "conformal_energy_matrix",
+    "conformal_energy",
+    "lscm",
+    "spectral_conformal",
+    "jacobians",
+    "singular_values",
+    "distortion",
+    "uv_signed_areas",
+    "flipped",
+    "is_bijective",
+    "cut_graph",
+    "cut_mesh",
+    "cut_to_disk",
+    "seam_edges",
+    "obtuse_disk",
+]
+
+#: the per-triangle distortion measures of :func:`distortion`
+DISTORTIONS = ("conformal", "area", "isometric", "stretch", "mips", "dirichlet")
+#: the edge weights of :func:`parametrization_weights`
+WEIGHTS = ("uniform", "cotan", "mean_value")
+_SHAPES = ("circle", "square")
+_SPACINGS = ("uniform", "chord")
+
+
+def _spd_solver(A):
+    from .smoothing import _SPDSolver        # the one shared sparse Cholesky helper
+    return _SPDSolver(A, method="cholesky")
+
+
+# ----------------------------------------------------------------------------- topology checks
+
+def boundary_loop(F) -> np.ndarray:
+    r"""The boundary loop of a disk-topology mesh, surface on its left (§11.1).
+
+    Parameters
+    ----------
+    F : (m, 3) array_like of int
+
+    Returns
+    -------
+    loop : (b,) ndarray of int64
+        Boundary vertices in order (consecutive entries and last → first are
+        boundary edges), traversed like the faces' half-edges.
+
+    Raises
+    ------
+    ValueError
+        If the mesh is not manifold, or is not a topological disk (names the
+        number of boundary loops, components and the Euler characteristic).
+
+    Notes
+    -----
+    A connected manifold mesh is a disk iff it has one boundary loop and
+    :math:`\chi = v - e + f = 1`.
+
+    Examples
+    --------
+    >>> boundary_loop([[0, 1, 2], [0, 2, 3]]).tolist()
+    [0, 1, 2, 3]
+    """
+    from .mesh import boundary_loops, check_manifold, connected_components as cc, euler_characteristic
+    F = check_manifold(F)
+    loops = boundary_loops(F)
+    chi = euler_characteristic(F)
+    ncomp = cc(F)[0]
+    if len(loops) != 1 or chi != 1 or ncomp != 1:
+        raise ValueError(f"F: the mesh has {len(loops)} boundary loop(s), {ncomp} component(s) and Euler "
+                         f"characteristic {chi}; expected a topological disk (1 loop, 1 component, chi = 1) "
+                         "- cut closed or higher-genus meshes first (cut_to_disk)")
+    return loops[0]
+
+
+def _disk(V, F):
+    V, F = check_mesh(V, F)
+    loop = boundary_loop(F)
+    used = np.zeros(V.shape[0], dtype=bool)
+    used[F.ravel()] = True
+    if not used.all():
+        bad = np.flatnonzero(~used)[:10].tolist()
+        raise ValueError(f"V: vertices {bad} are not referenced by any face; expected every vertex in a face")
+    return V, F, loop
+
+
+# ----------------------------------------------------------------------------- boundary maps
+
+def map_boundary(V, loop, *, shape: str = "circle", spacing: str = "chord") -> np.ndarray:
+    r"""Place a boundary loop on a convex curve: unit circle or square (§11.3.3).
+
+    Parameters
+    ----------
+    V : (n, 3) ndarray of float
+    loop : (b,) array_like of int, b >= 3
+        Boundary vertices in order (e.g. :func:`boundary_loop`).
+    shape : {"circle", "square"}
+        Unit circle, or the square :math:`[-1, 1]^2` with the four loop
+        vertices nearest to the parameters 0, ¼, ½, ¾ snapped to its corners.
+    spacing : {"chord", "uniform"}
+        Parameter of vertex k: cumulative chord length :math:`t_k = \sum_{l<k}
+        \|x_{l+1} - x_l\| / L` (default), or :math:`t_k = k / b`.
+
+    Returns
+    -------
+    UV : (b, 2) ndarray of float
+        Positions in loop order, counter-clockwise, ``UV[0]`` at angle 0 /
+        the corner (1, -1).
+
+    Raises
+    ------
+    ValueError
+        Bad ``V``, ``loop`` with fewer than 3 or out-of-range indices, bad option,
+        or a loop of zero length with chord spacing.
+
+    Notes
+    -----
+    Circle: :math:`u_k = (\cos 2\pi t_k, \sin 2\pi t_k)`.  A square is convex but
+    not strictly convex: Tutte's theorem then needs that no triangle has its
+    three vertices on one side (Floater 2003).
+
+    Examples
+    --------
+    >>> V = np.array([[0., 0, 0], [2, 0, 0], [2, 1, 0], [0, 1, 0]])
+    >>> map_boundary(V, [0, 1, 2, 3], spacing="uniform").round(12).tolist()
+    [[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0], [-0.0, -1.0]]
+    """
+    V = as_points(V, name="V")
+    loop = as_indices(loop, V.shape[0], name="loop")
+    if loop.size < 3:
+        raise ValueError(f"loop: has {loop.size} vertices; expected at least 3")
+    as_choice(shape, _SHAPES, name="shape")
+    as_choice(spacing, _SPACINGS, name="spacing")
+    b = loop.size
+    if spacing == "uniform":
+        t = np.arange(b) / b
+    else:
+        seg = np.linalg.norm(V[np.roll(loop, -1)] - V[loop], axis=1)
+        L = seg.sum()
+        if not L > 0:
+            raise ValueError("loop: has zero length; expected distinct boundary positions for chord spacing")
+        t = np.concatenate([[0.0], np.cumsum(seg)[:-1]]) / L
+    if shape == "circle":
+        return np.stack([np.cos(2 * np.pi * t), np.sin(2 * np.pi * t)], axis=1)
+    if b < 4:
+        raise ValueError(f"loop: has {b} vertices; a square boundary needs at least 4")
+    # snap the vertices nearest to 0, 1/4, 1/2, 3/4 to the corners (keeping the order)
+    t = t.copy()
+    for c in (0.25, 0.5, 0.75):
+        k = int(np.argmin(np.abs(t - c)))
+        t[k] = c
+    t = np.maximum.accumulate(t)                       # monotone after snapping
+    s = 4.0 * t                                        # side index + fraction
+    side = np.minimum(np.floor(s).astype(int), 3)
+    f = s - side
+    corners = np.array([[1.0, -1.0], [1.0, 1.0], [-1.0, 1.0], [-1.0, -1.0]])
+    return corners[side] + f[:, None] * (corners[(side + 1) % 4] - corners[side])
+
+
+# ----------------------------------------------------------------------------- weights
+
+def parametrization_weights(V, F, *, kind: str = "uniform") -> sp.csr_matrix:
+    r"""Edge-weight matrix ``W`` of a barycentric/harmonic map (§11.3–11.4).
+
+    Parameters
+    ----------
+    V : (n, 3) ndarray of float
+    F : (m, 3) ndarray of int
+    kind : {"uniform", "cotan", "mean_value"}
+        * ``"uniform"``: :math:`w_{ij} = 1` (Tutte 1963), the graph Laplacian.
+        * ``"cotan"``: :math:`w_{ij} = \tfrac12(\cot\alpha_{ij} + \cot\beta_{ij})`
+          (harmonic map, Pinkall & Polthier 1993, Eck et al. 1995); **negative**
+          when :math:`\alpha_{ij} + \beta_{ij} > \pi`.
+        * ``"mean_value"``: :math:`w_{ij} = \frac{\tan(\gamma_{ij}/2) +
+          \tan(\delta_{ij}/2)}{\|x_j - x_i\|}` with :math:`\gamma, \delta`
+          the angles *at* :math:`x_i` of the two triangles on edge ij
+          (Floater 2003); always positive, not symmetric.
+
+    Returns
+    -------
+    W : (n, n) csr_matrix
+        Off-diagonal weights on the edges, diagonal :math:`-\sum_j w_{ij}`
+        (rows sum to zero; the same sign convention as ``L_w``).
+
+    Raises
+    ------
+    ValueError
+        Bad ``V``/``F`` or ``kind``.
+
+    Notes
+    -----
+    The map solves :math:`\sum_j w_{ij}(u_j - u_i) = 0` at every interior
+    vertex, i.e. :math:`u_i = \sum_j \lambda_{ij} u_j` with
+    :math:`\lambda_{ij} = w_{ij}/\sum_k w_{ik}` — a convex combination iff the
+    weights are positive.
+
+    References
+    ----------
+    W. T. Tutte, "How to draw a graph", Proc. London Math. Soc. 13, 1963.
+    M. Eck et al., "Multiresolution analysis of arbitrary meshes", SIGGRAPH 1995.
+    M. S. Floater, "Mean value coordinates", CAGD 20(1), 2003.
+
+    Examples
+    --------
+    >>> V = np.array([[0., 0, 0], [1, 0, 0], [0, 1, 0]]); F = np.array([[0, 1, 2]])
+    >>> W = parametrization_weights(V, F, kind="mean_value")
+    >>> bool(abs(W.sum(axis=1)).max() < 1e-12 and (W.toarray()[~np.eye(3, dtype=bool)] > 0).all())
+    True
+    """
+    V, F = check_mesh(V, F)
+    as_choice(kind, WEIGHTS, name="kind")
+    n = V.shape[0]
+    if kind == "uniform":
+        return uniform_laplacian(F, n_vertices=n)
+    if kind == "cotan":
+        return cotan_laplacian(V, F)
+    from .ddg import corner_angles
+    th = corner_angles(V, F)                              # (m, 3) angle at F[:, k]
+    tn = np.tan(0.5 * th)
+    I = np.concatenate([F[:, 0], F[:, 0], F[:, 1], F[:, 1], F[:, 2], F[:, 2]])
+    J = np.concatenate([F[:, 1], F[:, 2], F[:, 2], F[:, 0], F[:, 0], F[:, 1]])
+    T = np.concatenate([tn[:, 0], tn[:, 0], tn[:, 1], tn[:, 1], tn[:, 2], tn[:, 2]])
+    length = np.linalg.norm(V[J] - V[I], axis=1)
+    w = np.divide(T, length, out=np.zeros_like(T), where=length > 0)
+    W = sp.coo_matrix((w, (I, J)), shape=(n, n)).tocsr()
+    d = np.asarray(W.sum(axis=1)).ravel()
+    return (W - sp.diags(d)).tocsr()
+
+
+# ----------------------------------------------------------------------------- fixed-boundary maps
+
+def _boundary_positions(V, loop, boundary, spacing):
+    if isinstance(boundary, str):
+        as_choice(boundary, _SHAPES, name="boundary")
+        return map_boundary(V, loop, shape=boundary, spacing=spacing)
+    B = as_points(boundary, name="boundary", dim=2)
+    if B.shape[0] != loop.size:
+        raise ValueError(f"boundary: has {B.shape[0]} rows; expected one (u, v) per boundary-loop vertex "
+                         f"({loop.size}, in the order of boundary_loop(F))")
+    return B
+
+
+def tutte(V, F, *, boundary="circle", weights: str = "uniform", spacing: str = "chord") -> np.ndarray:
+    r"""Fixed-boundary (Tutte / harmonic / mean-value) parametrization of a disk (§11.3).
+
+    Parameters
+    ----------
+    V : (n, 3) ndarray of float
+    F : (m, 3) ndarray of int
+        A topological disk (one boundary loop, :math:`\chi = 1`).
+    boundary : {"circle", "square"} or (b, 2) array_like
+        Convex shape for the boundary (see :func:`map_boundary`), or explicit
+        positions of the vertices of :func:`boundary_loop` in its order.
+    weights : {"uniform", "cotan", "mean_value"}
+        See :func:`parametrization_weights`.
+    spacing : {"chord", "uniform"}
+        Boundary spacing when ``boundary`` is a shape name.
+
+    Returns
+    -------
+    UV : (n, 2) ndarray of float
+
+    Raises
+    ------
+    ValueError
+        Bad or non-manifold mesh, not a disk, unreferenced vertices, bad options.
+
+    Notes
+    -----
+    With boundary values :math:`u_B` fixed, the interior values solve
+    :math:`W_{II}\,u_I = -W_{IB}\,u_B` (the notes' ":math:`L u = 0` with the
+    boundary substituted").  **Tutte's theorem** (Tutte 1963; Floater 1997/2003
+    for arbitrary positive weights): if the boundary is mapped homeomorphically
+    to a convex polygon and every interior vertex is a *convex* combination of
+    its neighbours (positive weights), the map is a bijection (no flipped
+    triangles) — provided no triangle has its three vertices on one straight
+    side of the polygon.  Uniform and mean-value weights are positive; cotan
+    weights can be negative on meshes with obtuse triangles, and then the
+    harmonic map may flip triangles.
+
+    References
+    ----------
+    W. T. Tutte 1963; M. S. Floater, "Parametrization and smooth
+    approximation of surface triangulations", CAGD 14, 1997; M. S. Floater,
+    "One-to-one piecewise linear mappings over triangulations", Math. Comp. 72, 2003.
+
+    Examples
+    --------
+    >>> from geomlab.meshgen import hemisphere
+    >>> V, F = hemisphere(16, 4)
+    >>> UV = tutte(V, F)
+    >>> int(flipped(F, UV).sum()), bool(np.allclose(np.linalg.norm(UV[boundary_loop(F)], axis=1), 1))
+    (0, True)
+    """
+    V, F, loop = _disk(V, F)
+    as_choice(weights, WEIGHTS, name="weights")
+    as_choice(spacing, _SPACINGS, name="spacing")
+    UVb = _boundary_positions(V, loop, boundary, spacing)
+    W = parametrization_weights(V, F, kind=weights)
+    n = V.shape[0]
+    interior = np.ones(n, dtype=bool)
+    interior[loop] = False
+    I = np.flatnonzero(interior)
+    UV = np.zeros((n, 2))
+    UV[loop] = UVb
+    if I.size:
+        rhs = -(W[I][:, loop] @ UVb)
+        A = W[I][:, I]
+        if weights == "mean_value":
+            UV[I] = spla.splu(A.tocsc()).solve(rhs)
+        else:
+            UV[I] = _spd_solver(-A).solve(-rhs)
+    return UV
+
+
+def harmonic(V, F, *, boundary="circle", spacing: str = "chord") -> np.ndarray:
+    r"""Discrete harmonic map of a disk (cotan weights), §11.4.
+
+    Equal to ``tutte(V, F, boundary=boundary, weights="cotan", spacing=spacing)``.
+
+    Parameters
+    ----------
+    V : (n, 3) ndarray of float
+    F : (m, 3) ndarray of int
+    boundary : {"circle", "square"} or (b, 2) array_like
+    spacing : {"chord", "uniform"}
+
+    Returns
+    -------
+    UV : (n, 2) ndarray
+
+    Raises
+    ------
+    ValueError
+        As :func:`tutte`.
+
+    Notes
+    -----
+    Minimizes the Dirichlet ("spring") energy
+    :math:`E_D = \tfrac12\int_S \|\nabla u\|^2 + \|\nabla v\|^2 = -\tfrac12(u^T L_w u + v^T L_w v)`
+    with the boundary fixed; the cotangent weights are the spring constants.
+    Linear functions are harmonic on a planar mesh, so a planar mesh with its
+    own boundary positions is reproduced exactly.
+
+    References
+    ----------
+    U. Pinkall, K. Polthier, Experimental Math. 2(1), 1993; Eck et al., SIGGRAPH 1995.
+
+    Examples
+    --------
+    >>> from geomlab.meshgen import disk
+    >>> V, F = disk(4, 12)
+    >>> UV = harmonic(V, F, boundary=V[boundary_loop(F), :2])
+    >>> bool(np.allclose(UV, V[:, :2], atol=1e-10))
+    True
+    """
+    return tutte(V, F, boundary=boundary, weights="cotan", spacing=spacing)
+
+
+# ----------------------------------------------------------------------------- free boundary (conformal)
+
+def _boundary_halfedges(F):
+    from .mesh import _directed_boundary
+    return _directed_boundary(F)
+
+
+def conformal_energy_matrix(V, F) -> sp.csr_matrix:
+    r"""Matrix ``Q`` (2n, 2n) of the discrete conformal energy :math:`E_C = E_D - A` (§11.5).
+
+    Parameters
+    ----------
+    V : (n, 3) ndarray of float
+    F : (m, 3) ndarray of int
+        Manifold, consistently oriented, with boundary.
+
+    Returns
+    -------
+    Q : (2n, 2n) csr_matrix, symmetric positive semi-definite
+        For ``x = UV.T.ravel()`` = :math:`(u_0..u_{n-1}, v_0..v_{n-1})`,
+        :math:`E_C(UV) = x^T Q x`.
+
+    Raises
+    ------
+    ValueError
+        Bad or non-manifold mesh.
+
+    Notes
+    -----
+    :math:`E_D = \tfrac12 (u^T K u + v^T K v)` with :math:`K = -L_w` and the
+    signed image area :math:`A = \tfrac12 \sum_{(i\to j) \in \partial S}
+    (u_i v_j - u_j v_i)`.  Since :math:`E_D \ge A` with equality iff the map
+    is conformal (Cauchy–Riemann), :math:`Q = \tfrac12\,\mathrm{diag}(K, K) - S`
+    is PSD; it is the LSCM energy of Lévy et al. 2002 summed over triangles
+    (Desbrun et al. 2002, Mullen et al. 2008).
+
+    References
+    ----------
+    P. Mullen, Y. Tong, P. Alliez, M. Desbrun, "Spectral conformal
+    parameterization", SGP 2008; M. Desbrun, M. Meyer, P. Alliez, "Intrinsic
+    parameterizations of surface meshes", Eurographics 2002.
+
+    Examples
+    --------
+    >>> from geomlab.meshgen import disk
+    >>> V, F = disk(3, 10)
+    >>> x = V[:, :2].T.ravel()                    # the identity map of a planar mesh is conformal
+    >>> bool(abs(x @ (conformal_energy_matrix(V, F) @ x)) < 1e-12)
+    True
+    """
+    from .mesh import check_manifold
+    V, F = check_mesh(V, F)
+    check_manifold(F)
+    n = V.shape[0]
+    K = -cotan_laplacian(V, F)
+    a, b = _boundary_halfedges(F)
+    q = np.full(a.size, 0.25)
+    S = sp.coo_matrix((np.concatenate([q, q, -q, -q]),
+                       (np.concatenate([a, n + b, b, n + a]), np.concatenate([n + b, a, n + a, b]))),
+                      shape=(2 * n, 2 * n))
+    return (0.5 * sp.block_diag([K, K]) - S).tocsr()
+
+
+def conformal_energy(V, F, UV) -> float:
+    r"""Discrete conformal energy :math:`E_C = E_D - A \ge 0` of a map ``UV`` (§11.5).
+
+    Parameters
+    ----------
+    V : (n, 3) ndarray of float
+    F : (m, 3) ndarray of int
+    UV : (n, 2) ndarray of float
+
+    Returns
+    -------
+    E : float
+        Zero iff the piecewise-linear map is conformal (a similarity on every
+        triangle, all with the same rotation-and-scale field being holomorphic).
+
+    Raises
+    ------
+    ValueError
+        Bad mesh or ``UV`` shape.
+
+    Examples
+    --------
+    >>> from geomlab.meshgen import disk
+    >>> V, F = disk(3, 10)
+    >>> abs(conformal_energy(V, F, 2 * V[:, :2])) < 1e-12
+    True
+    """
+    V, F = check_mesh(V, F)
+    UV = as_points(UV, name="UV", dim=2)
+    if UV.shape[0] != V.shape[0]:
+        raise ValueError(f"UV: has {UV.shape[0]} rows; expected {V.shape[0]} (one per vertex)")
+    x = UV.T.ravel()
+    return float(x @ (conformal_energy_matrix(V, F) @ x))
+
+
+def _farthest_boundary_pair(V, loop):
+    P = V[loop]
+    a = int(np.argmax(np.linalg.norm(P - P[0], axis=1)))
+    b = int(np.argmax(np.linalg.norm(P - P[a], axis=1)))
+    return int(loop[a]), int(loop[b])
+
+
+def lscm(V, F, *, pinned=None, pinned_uv=None) -> np.ndarray:
+    r"""Least-squares conformal map with two pinned vertices (§11.5).
+
+    Parameters
+    ----------
+    V : (n, 3) ndarray of float
+    F : (m, 3) ndarray of int
+        A topological disk.
+    pinned : (2,) array_like of int, optional
+        The two vertices whose UV is prescribed (default: two boundary
+        vertices far apart).
+    pinned_uv : (2, 2) array_like of float, optional
+        Their positions (default ``(0, 0)`` and ``(d, 0)`` with ``d`` their
+        3D distance, so the map has roughly the scale of the surface).
+
+    Returns
+    -------
+    UV : (n, 2) ndarray of float
+        ``UV[pinned] == pinned_uv`` exactly.
+
+    Raises
+    ------
+    ValueError
+        Bad/non-manifold mesh, not a disk, pinned indices out of range or equal,
+        coincident pinned positions.
+
+    Notes
+    -----
+    Conformality of the inverse map means :math:`P_v = n \times P_u` on every
+    triangle (the Cauchy–Riemann equations); LSCM minimizes the squared
+    violation, which summed over triangles is :math:`E_C = x^T Q x`
+    (:func:`conformal_energy_matrix`).  Pinning two vertices removes the
+    4-dimensional kernel of similarities (translation, rotation, scale):
+    :math:`Q_{FF}\,x_F = -Q_{FP}\,x_P`, a sparse SPD system.  The boundary is
+    free; triangles rarely flip but the image may overlap globally.
+
+    References
+    ----------
+    B. Lévy, S. Petitjean, N. Ray, J. Maillot, "Least squares conformal maps for
+    automatic texture atlas generation", SIGGRAPH 2002.
+
+    Examples
+    --------
+    >>> from geomlab.meshgen import hemisphere
+    >>> V, F = hemisphere(16, 4)
+    >>> UV = lscm(V, F)
+    >>> int(flipped(F, UV).sum())
+    0
+    """
+    V, F, loop = _disk(V, F)
+    n = V.shape[0]
+    if pinned is None:
+        pinned = _farthest_boundary_pair(V, loop)
+    p = as_indices(pinned, n, name="pinned")
+    if p.size != 2 or p[0] == p[1]:
+        raise ValueError(f"pinned: got {p.tolist()}; expected two distinct vertex indices")
+    if pinned_uv is None:
+        pinned_uv = np.array([[0.0, 0.0], [np.linalg.norm(V[p[1]] - V[p[0]]), 0.0]])
+    P = as_points(pinned_uv, name="pinned_uv", dim=2)
+    if P.shape[0] != 2:
+        raise ValueError(f"pinned_uv: has shape {P.shape}; expected (2, 2)")
+    if not np.linalg.norm(P[1] - P[0]) > 0:
+        raise ValueError("pinned_uv: the two positions coincide; expected distinct positions")
+    Q = conformal_energy_matrix(V, F)
+    fixed = np.concatenate([p, p + n])
+    xp = np.concatenate([P[:, 0], P[:, 1]])
+    free = np.setdiff1d(np.arange(2 * n), fixed)
+    Qf = Q[free]
+    x = np.zeros(2 * n)
+    x[fixed] = xp
+    x[free] = _spd_solver(Qf[:, free]).solve(-(Qf[:, fixed] @ xp))
+    x[fixed] = xp
+    return np.ascontiguousarray(x.reshape(2, n).T)
+
+
+def spectral_conformal(V, F) -> np.ndarray:
+    r"""Spectral conformal parametrization (Mullen et al. 2008), §11.5.
+
+    Parameters
+    ----------
+    V : (n, 3) ndarray of float
+    F : (m, 3) ndarray of int
+        A topological disk.
+
+    Returns
+    -------
+    UV : (n, 2) ndarray of float
+        Centred at the origin and scaled so that the total UV area equals the
+        surface area.  Defined up to a rotation.
+
+    Raises
+    ------
+    ValueError
+        Bad/non-manifold mesh, not a disk.
+
+    Notes
+    -----
+    Instead of pinning, minimize :math:`x^T Q x` subject to
+    :math:`x^T B x = 1` and :math:`x \perp_B` constants, with ``B`` the
+    lumped boundary mass (half the incident boundary edge lengths): the
+    Fiedler vector of :math:`Q x = \lambda B x`.  Since ``B`` lives on the
+    boundary and :math:`Q_{II} = \tfrac12\mathrm{diag}(K_{II}, K_{II})`, the
+    interior is the harmonic extension :math:`u_I = -K_{II}^{-1}K_{IB}u_B` and
+    the problem reduces to a dense :math:`2b \times 2b` eigenproblem on the
+    Schur complement :math:`K_{BB} - K_{BI}K_{II}^{-1}K_{IB}`
+    (a Dirichlet-to-Neumann operator); cost :math:`O(b^3)`.
+
+    References
+    ----------
+    P. Mullen, Y. Tong, P. Alliez, M. Desbrun, "Spectral conformal
+    parameterization", Computer Graphics Forum 27(5) (SGP), 2008.
+
+    Examples
+    --------
+    >>> from geomlab.meshgen import hemisphere
+    >>> V, F = hemisphere(16, 4)
+    >>> UV = spectral_conformal(V, F)
+    >>> int(flipped(F, UV).sum())
+    0
+    """
+    import scipy.linalg as sla
+    V, F, loop = _disk(V, F)
+    n = V.shape[0]
+    K = (-cotan_laplacian(V, F)).tocsr()
+    interior = np.setdiff1d(np.arange(n), loop)
+    b = loop.size
+    Kbb = K[loop][:, loop].toarray()
+    Kbi = K[loop][:, interior]
+    if interior.size:
+        sol = _spd_solver(K[interior][:, interior])
+        Hib = sol.solve(np.ascontiguousarray(Kbi.T.toarray()))        # K_II^{-1} K_IB
+        Ks = Kbb - Kbi @ Hib
+    else:
+        Hib, Ks = None, Kbb
+    Ks = 0.5 * (Ks + Ks.T)
+    k = np.arange(b)
+    S = np.zeros((2 * b, 2 * b))                                      # area form on the loop
+    S[k, b + (k + 1) % b] += 0.25
+    S[b + (k + 1) % b, k] += 0.25
+    S[(k + 1) % b, b + k] -= 0.25
+    S[b + k, (k + 1) % b] -= 0.25
+    Qb = 0.5 * sla.block_diag(Ks, Ks) - S
+    seg = np.linalg.norm(V[np.roll(loop, -1)] - V[loop], axis=1)
+    mass = 0.5 * (seg + np.roll(seg, 1))
+    Bm = np.concatenate([mass, mass])
+    w, X = sla.eigh(Qb, np.diag(Bm), subset_by_index=[0, 2])
+    xb = X[:, 2]
+    UV = np.zeros((n, 2))
+    UV[loop, 0], UV[loop, 1] = xb[:b], xb[b:]
+    if Hib is not None:
+        UV[interior] = -(Hib @ UV[loop])
+    UV -= UV.mean(axis=0)
+    from .ddg import face_areas
+    a_uv = np.abs(uv_signed_areas(F, UV)).sum()
+    UV *= np.sqrt(face_areas(V, F).sum() / a_uv) if a_uv > 0 else 1.0
+    return UV
+
+
+# ----------------------------------------------------------------------------- distortion
+
+def _check_uv(V, F, UV):
+    V, F = check_mesh(V, F)
+    UV = as_points(UV, name="UV", dim=2)
+    if UV.shape[0] != V.shape[0]:
+        raise ValueError(f"UV: has {UV.shape[0]} rows; expected {V.shape[0]} (one (u, v) per vertex)")
+    return V, F, UV
+
+
+def uv_signed_areas(F, UV) -> np.ndarray:
+    r"""Signed areas of the triangles in the parameter plane, (m,) (§11.1).
+
+    Parameters
+    ----------
+    F : (m, 3) array_like of int
+    UV : (n, 2) array_like of float
+
+    Returns
+    -------
+    A : (m,) ndarray
+        :math:`\tfrac12 \det(u_1 - u_0, u_2 - u_0)`: positive for
+        counter-clockwise (correctly oriented) triangles, negative for flipped ones.
+
+    Raises
+    ------
+    ValueError
+        Bad ``F`` or ``UV``, indices out of range.
+
+    Examples
+    --------
+    >>> uv_signed_areas([[0, 1, 2], [0, 2, 1]], [[0, 0], [1, 0], [0, 1]]).tolist()
+    [0.5, -0.5]
+    """
+    UV = as_points(UV, name="UV", dim=2)
+    from ._validate import as_faces
+    F = as_faces(F, n_vertices=UV.shape[0])
+    a = UV[F[:, 1]] - UV[F[:, 0]]
+    b = UV[F[:, 2]] - UV[F[:, 0]]
+    return 0.5 * (a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0])
+
+
+def flipped(F, UV, *, tol: float = 0.0) -> np.ndarray:
+    r"""Boolean mask (m,) of flipped or degenerate UV triangles (signed area <= tol).
+
+    Parameters
+    ----------
+    F : (m, 3) array_like of int
+    UV : (n, 2) array_like of float
+    tol : float
+        Areas ``<= tol`` count as flipped (default 0: degenerate triangles count).
+
+    Returns
+    -------
+    mask : (m,) ndarray of bool
+
+    Examples
+    --------
+    >>> flipped([[0, 1, 2], [0, 2, 1]], [[0, 0], [1, 0], [0, 1]]).tolist()
+    [False, True]
+    """
+    return uv_signed_areas(F, UV) <= float(tol)
+
+
+def _segments_cross(A, B):
+    """(k, k) bool: segments A[i]-B[i] and A[j]-B[j] properly intersect or overlap (touching ends excluded)."""
+    def orient(p, q, r):
+        return (q[..., 0] - p[..., 0]) * (r[..., 1] - p[..., 1]) - (q[..., 1] - p[..., 1]) * (r[..., 0] - p[..., 0])
+    a, b = A[:, None], B[:, None]
+    c, d = A[None, :], B[None, :]
+    o1, o2, o3, o4 = orient(a, b, c), orient(a, b, d), orient(c, d, a), orient(c, d, b)
+    return (o1 * o2 < 0) & (o3 * o4 < 0)
+
+
+def is_bijective(F, UV) -> bool:
+    r"""True iff the PL map is a bijection onto its image: no flips, simple boundary (§11.1).
+
+    Parameters
+    ----------
+    F : (m, 3) array_like of int
+        A topological disk.
+    UV : (n, 2) array_like of float
+
+    Returns
+    -------
+    ok : bool
+
+    Raises
+    ------
+    ValueError
+        Bad input, or ``F`` not a disk.
+
+    Notes
+    -----
+    A locally injective PL map of a disk (every triangle positively
+    oriented, vertices interior to the mesh have total angle 2π — automatic
+    for positively oriented fans mapping around a point once) whose boundary
+    is a simple closed polygon is globally injective (a degree argument).  The
+    boundary test is :math:`O(b^2)`; the interior winding is checked via the
+    angle sum of each interior vertex's UV fan.
+
+    References
+    ----------
+    M. S. Floater, "One-to-one piecewise linear mappings over triangulations",
+    Math. Comp. 72, 2003.
+
+    Examples
+    --------
+    >>> from geomlab.meshgen import disk
+    >>> V, F = disk(3, 12)
+    >>> is_bijective(F, V[:, :2]), is_bijective(F, V[:, :2] * [1, -1])
+    (True, False)
+    """
+    UV = as_points(UV, name="UV", dim=2)
+    loop = boundary_loop(F)
+    F = np.asarray(F, dtype=np.int64)
+    if F.max() >= UV.shape[0]:
+        raise ValueError(f"UV: has {UV.shape[0]} rows; F references vertex {int(F.max())}")
+    if flipped(F, UV).any():
+        return False
+    # interior vertices: UV angle sum must be 2 pi (fan covers a neighbourhood once)
+    P = UV[F]
+    a = np.roll(P, -1, axis=1) - P
+    b = np.roll(P, -2, axis=1) - P
+    ang = np.arctan2(a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0], np.einsum("fij,fij->fi", a, b))
+    tot = np.bincount(F.ravel(), ang.ravel(), minlength=UV.shape[0])
+    interior = np.ones(UV.shape[0], dtype=bool)
+    interior[loop] = False
+    interior &= np.bincount(F.ravel(), minlength=UV.shape[0]) > 0
+    if np.any(np.abs(tot[interior] - 2 * np.pi) > 1e-6):
+        return False
+    A, B = UV[loop], UV[np.roll(loop, -1)]
+    X = _segments_cross(A, B)
+    return not X.any()
+
+
+def jacobians(V, F, UV) -> np.ndarray:
+    r"""Per-triangle Jacobian (m, 2, 2) of the flattening map :math:`U: S \to \mathbb R^2` (§11.2.2).
+
+    Parameters
+    ----------
+    V : (n, 3) ndarray of float
+    F : (m, 3) ndarray of int
+    UV : (n, 2) ndarray of float
+
+    Returns
+    -------
+    J : (m, 2, 2) ndarray
+        ``J[f]`` maps tangent vectors of face f, written in the orthonormal
+        frame :math:`(t, n \times t)` with :math:`t` along edge
+        :math:`x_1 - x_0` and :math:`n` the outward unit normal, to the plane.
+        :math:`\det J > 0` iff the UV triangle is not flipped.
+
+    Raises
+    ------
+    ValueError
+        Bad input, or a zero-area face in 3D (its Jacobian is undefined).
+
+    Notes
+    -----
+    With local coordinates :math:`e_1 = (\|x_1-x_0\|, 0)`,
+    :math:`e_2 = (t\cdot(x_2-x_0),\, 2A/\|x_1-x_0\|)`:
+    :math:`J = [u_1 - u_0 \;\; u_2 - u_0]\,[e_1\;e_2]^{-1}`.  The notes'
+    Jacobian of :math:`P = U^{-1}` is :math:`A = J^{-1}` (in the same frame);
+    its first fundamental form is :math:`\mathbf I = A^T A = (J J^T)^{-1}`.
+
+    Examples
+    --------
+    >>> V = np.array([[0., 0, 0], [1, 0, 0], [0, 1, 0]]); F = np.array([[0, 1, 2]])
+    >>> jacobians(V, F, 2 * V[:, :2]).round(12).tolist()
+    [[[2.0, 0.0], [0.0, 2.0]]]
+    """
+    V, F, UV = _check_uv(V, F, UV)
+    P = V[F]
+    e1 = P[:, 1] - P[:, 0]
+    e2 = P[:, 2] - P[:, 0]
+    l1 = np.linalg.norm(e1, axis=1)
+    dbl = np.linalg.norm(np.cross(e1, e2), axis=1)
+    bad = ~(dbl > 1e-300 * np.maximum(l1, 1.0) ** 2)
+    if bad.any():
+        raise ValueError(f"V, F: face(s) {np.flatnonzero(bad)[:10].tolist()} have zero area in 3D; "
+                         "expected non-degenerate triangles (the Jacobian is undefined)")
+    x2 = np.einsum("ij,ij->i", e1, e2) / l1
+    y2 = dbl / l1
+    du1 = UV[F[:, 1]] - UV[F[:, 0]]
+    du2 = UV[F[:, 2]] - UV[F[:, 0]]
+    # [e1 e2]^{-1} = 1/(l1 y2) [[y2, -x2], [0, l1]]
+    inv = np.zeros((F.shape[0], 2, 2))
+    inv[:, 0, 0] = 1.0 / l1
+    inv[:, 0, 1] = -x2 / (l1 * y2)
+    inv[:, 1, 1] = 1.0 / y2
+    D = np.stack([du1, du2], axis=2)                  # (m, 2, 2) columns du1, du2
+    return D @ inv
+
+
+def singular_values(V, F, UV) -> np.ndarray:
+    r"""Singular values :math:`\sigma_1 \ge \sigma_2 \ge 0` of each Jacobian, (m, 2) (§11.2.2).
+
+    Parameters
+    ----------
+    V : (n, 3) ndarray of float
+    F : (m, 3) ndarray of int
+    UV : (n, 2) ndarray of float
+
+    Returns
+    -------
+    S : (m, 2) ndarray
+        Of :func:`jacobians` (the map surface → plane).  The notes' map
+        :math:`P = U^{-1}` has singular values :math:`1/\sigma_2 \ge 1/\sigma_1`.
+
+    Notes
+    -----
+    Closed form for :math:`J = \begin{pmatrix} a & b\\ c & d\end{pmatrix}`:
+    :math:`\sigma_{1,2} = \tfrac12\left(\sqrt{(a+d)^2 + (c-b)^2} \pm \sqrt{(a-d)^2 + (b+c)^2}\right)`,
+    equivalently the square roots of the eigenvalues
+    :math:`\lambda_{1,2} = \tfrac12\big((E+G) \pm \sqrt{4F^2 + (E-G)^2}\big)` of
+    the first fundamental form :math:`J^T J` of the notes (§11.2.1).
+
+    Examples
+    --------
+    >>> V = np.array([[0., 0, 0], [1, 0, 0], [0, 1, 0]]); F = np.array([[0, 1, 2]])
+    >>> singular_values(V, F, V[:, :2] * [3, 1]).round(12).tolist()
+    [[3.0, 1.0]]
+    """
+    J = jacobians(V, F, UV)
+    a, b, c, d = J[:, 0, 0], J[:, 0, 1], J[:, 1, 0], J[:, 1, 1]
+    p = np.hypot(a + d, c - b)
+    q = np.hypot(a - d, b + c)
+    return np.stack([0.5 * (p + q), 0.5 * np.abs(p - q)], axis=1)
+
+
+def distortion(V, F, UV, *, kind: str = "conformal", normalize: bool = True) -> np.ndarray:
+    r"""Per-triangle distortion of a parametrization (§11.2).
+
+    Parameters
+    ----------
+    V : (n, 3) ndarray of float
+    F : (m, 3) ndarray of int
+    UV : (n, 2) ndarray of float
+    kind : {"conformal", "area", "isometric", "stretch", "mips", "dirichlet"}
+        With :math:`\sigma_1 \ge \sigma_2` of :func:`singular_values`:
+
+        ==============  ===========================================  ========  =========
+        kind            formula                                      ideal     reference
+        ==============  ===========================================  ========  =========
+        ``conformal``   :math:`\sigma_1/\sigma_2`                     1         angle distortion
+        ``area``        :math:`\sigma_1\sigma_2` (UV area / 3D area)  1
+        ``isometric``   :math:`\max(\sigma_1, 1/\sigma_2)`            1         Sorkine et al. 2002
+        ``stretch``     :math:`\sqrt{(\sigma_1^{-2}+\sigma_2^{-2})/2}` 1         Sander et al. 2001 (L2)
+        ``mips``        :math:`\sigma_1/\sigma_2 + \sigma_2/\sigma_1` 2         Hormann & Greiner 2000
+        ``dirichlet``   :math:`\sigma_1^2+\sigma_2^2+\sigma_1^{-2}+\sigma_2^{-2}`  4  symmetric Dirichlet
+        ==============  ===========================================  ========  =========
+
+        Sander's stretch is defined on the texture → surface map, whose
+        singular values are :math:`1/\sigma_2, 1/\sigma_1`.
+    normalize : bool
+        First rescale ``UV`` uniformly so that its total area equals the
+        surface area (scale-dependent measures — area, isometric, stretch,
+        dirichlet — then measure distortion beyond a global scale).
+
+    Returns
+    -------
+    D : (m,) ndarray
+        ``inf`` on triangles collapsed to a segment or a point in the plane
+        (:math:`\sigma_2 = 0`), where the distortion is unbounded (``area``
+        gives 0 there).  Flipped triangles get the distortion of their mirror
+        image; detect them with :func:`flipped`.
+
+    Raises
+    ------
+    ValueError
+        Bad input, unknown ``kind``, zero-area 3D faces, all UV triangles degenerate
+        with ``normalize=True``.
+
+    References
+    ----------
+    P. V. Sander, J. Snyder, S. J. Gortler, H. Hoppe, "Texture mapping progressive
+    meshes", SIGGRAPH 2001; O. Sorkine, D. Cohen-Or, R. Goldenthal, D. Lischinski,
+    "Bounded-distortion piecewise mesh parameterization", IEEE Vis 2002;
+    K. Hormann, G. Greiner, "MIPS: an efficient global parametrization method", 2000;
+    J. Smith, S. Schaefer, "Bijective parameterization with free boundaries", SIGGRAPH 2015.
+
+    Examples
+    --------
+    >>> V = np.array([[0., 0, 0], [1, 0, 0], [0, 1, 0]]); F = np.array([[0, 1, 2]])
+    >>> distortion(V, F, V[:, :2] * [2, 1], kind="conformal").round(12).tolist()
+    [2.0]
+    """
+    as_choice(kind, DISTORTIONS, name="kind")
+    V, F, UV = _check_uv(V, F, UV)
+    if normalize:
+        from .ddg import face_areas
+        a_uv = np.abs(uv_signed_areas(F, UV)).sum()
+        if not a_uv > 0:
+            raise ValueError("UV: every triangle is degenerate (total UV area 0); cannot normalize")
+        UV = UV * np.sqrt(face_areas(V, F).sum() / a_uv)
+    s1, s2 = singular_values(V, F, UV).T
+    zero = ~(s2 > 0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        if kind == "conformal":
+            D = s1 / s2
+        elif kind == "area":
+            D = s1 * s2
+        elif kind == "isometric":
+            D = np.maximum(s1, 1.0 / s2)
+        elif kind == "stretch":
+            D = np.sqrt(0.5 * (1.0 / s1 ** 2 + 1.0 / s2 ** 2))
+        elif kind == "mips":
+            D = s1 / s2 + s2 / s1
+        else:
+            D = s1 ** 2 + s2 ** 2 + 1.0 / s1 ** 2 + 1.0 / s2 ** 2
+    if kind == "area":
+        D[zero] = 0.0
+    else:
+        D[zero] = np.inf
+    return D
+
+
+# ----------------------------------------------------------------------------- cuts (global parametrization)
+
+def _halfedge_pairs(F, n):
+    """Interior edges as pairs of half-edge ids (h1, h2), and the edge key of every half-edge."""
+    a = F.ravel()
+    b = F[:, [1, 2, 0]].ravel()
+    key = np.minimum(a, b) * n + np.maximum(a, b)
+    order = np.argsort(key, kind="stable")
+    ks = key[order]
+    same = np.flatnonzero(ks[1:] == ks[:-1])
+    return order[same], order[same + 1], key
+
+
+def _edge_lengths(V, E):
+    return np.linalg.norm(V[E[:, 1]] - V[E[:, 0]], axis=1)
+
+
+def cut_graph(V, F) -> np.ndarray:
+    r"""Edges of a cut graph that opens a closed orientable mesh into a disk (§11.6).
+
+    Parameters
+    ----------
+    V : (n, 3) ndarray of float
+    F : (m, 3) ndarray of int
+        Closed, connected, manifold, orientable.
+
+    Returns
+    -------
+    E : (k, 2) ndarray of int64
+        Undirected edges (sorted rows).  Genus 0: a shortest edge path between
+        two far-apart vertices.  Genus g > 0: the 2g "tree–cotree" loops through
+        a root vertex, pruned of dangling branches.
+
+    Raises
+    ------
+    ValueError
+        Bad, non-manifold, non-closed, disconnected or non-orientable mesh.
+
+    Notes
+    -----
+    Tree–cotree (Eppstein 2003; Erickson & Whittlesey 2005): take a
+    shortest-path tree :math:`T` of the vertices from a root, a spanning tree
+    :math:`C` of the faces (dual graph) over the edges not in :math:`T`
+    (maximal w.r.t. the length of the loop each edge closes).  Exactly
+    :math:`2g` edges are in neither; each closes a loop in :math:`T`, and
+    cutting along those loops (:math:`T` plus the 2g edges, with the tree
+    branches that lead nowhere pruned) leaves a disk.
+
+    References
+    ----------
+    D. Eppstein, "Dynamic generators of topologically embedded graphs", SODA 2003;
+    J. Erickson, K. Whittlesey, "Greedy optimal homotopy and homology generators", SODA 2005.
+
+    Examples
+    --------
+    >>> from geomlab.meshgen import torus
+    >>> V, F = torus(n_major=12, n_minor=6)
+    >>> Vc, Fc, parent = cut_mesh(V, F, cut_graph(V, F))
+    >>> from geomlab.mesh import euler_characteristic, boundary_loops
+    >>> euler_characteristic(Fc), len(boundary_loops(Fc))
+    (1, 1)
+    """
+    from .mesh import check_manifold, connected_components as cc, edges, euler_characteristic, is_oriented
+    V, F = check_mesh(V, F)
+    F = check_manifold(F)
+    n = V.shape[0]
+    h1, h2, key = _halfedge_pairs(F, n)
+    E = edges(F)
+    if 2 * E.shape[0] != 3 * F.shape[0]:
+        raise ValueError("F: the mesh has boundary edges; expected a closed mesh (a disk needs no cut)")
+    if cc(F)[0] != 1 or not is_oriented(F):
+        raise ValueError("F: expected a connected, consistently oriented closed mesh")
+    g = (2 - euler_characteristic(F)) // 2
+    length = _edge_lengths(V, E)
+    G = sp.coo_matrix((np.concatenate([length, length]), (np.concatenate([E[:, 0], E[:, 1]]),
+                                                          np.concatenate([E[:, 1], E[:, 0]]))),
+                      shape=(n, n)).tocsr()
+    root = int(F[0, 0])
+    dist, pred = dijkstra(G, indices=root, return_predecessors=True)
+    if g == 0:
+        a = int(np.argmax(dist))
+        da, pa = dijkstra(G, indices=a, return_predecessors=True)
+        b = int(np.argmax(da))
+        path = [b]
+        while path[-1] != a:
+            path.append(int(pa[path[-1]]))
+        P = np.array(path)
+        return np.sort(np.stack([P[:-1], P[1:]], axis=1), axis=1)
+    kE = E[:, 0] * n + E[:, 1]
+    child = np.flatnonzero(pred >= 0)
+    tk = np.minimum(child, pred[child]) * n + np.maximum(child, pred[child])
+    in_tree = np.isin(kE, tk)
+    # dual graph over non-tree edges, edge weight = length of the loop it closes (maximum spanning tree)
+    fe = np.searchsorted(kE, key).reshape(-1)            # edge id per half-edge
+    f1, f2 = h1 // 3, h2 // 3
+    e12 = fe[h1]
+    loop_len = dist[E[e12, 0]] + dist[E[e12, 1]] + length[e12]
+    keep = ~in_tree[e12]
+    wmax = loop_len.max() + 1.0
+    m = F.shape[0]
+    D = sp.coo_matrix((wmax - loop_len[keep] + 1e-9, (f1[keep], f2[keep])), shape=(m, m)).tocsr()
+    C = minimum_spanning_tree(D).tocoo()
+    ck = np.minimum(C.row, C.col).astype(np.int64) * m + np.maximum(C.row, C.col)
+    fk = np.minimum(f1, f2) * m + np.maximum(f1, f2)
+    in_cotree = np.zeros(E.shape[0], dtype=bool)
+    mask = np.isin(fk, ck) & keep
+    in_cotree[e12[mask]] = True
+    cut = ~in_cotree                                     # tree edges + the 2g generator edges
+    # prune dangling branches: repeatedly remove edges at degree-1 vertices
+    for _ in range(E.shape[0]):
+        deg = np.bincount(E[cut].ravel(), minlength=n)
+        leaf = (deg[E[:, 0]] == 1) | (deg[E[:, 1]] == 1)
+        drop = cut & leaf
+        if not drop.any():
+            break
+        cut &= ~drop
+    return E[cut]
+
+
+def cut_mesh(V, F, edges) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    r"""Cut a mesh open along a set of edges, duplicating the vertices on the cut (§11.6).
+
+    Parameters
+    ----------
+    V : (n, 3) ndarray of float
+    F : (m, 3) ndarray of int
+        Manifold.
+    edges : (k, 2) array_like of int
+        Edges of the mesh to cut along (either orientation), e.g. a vertex
+        path ``np.c_[path[:-1], path[1:]]`` or :func:`cut_graph`.
+
+    Returns
+    -------
+    Vc : (n', 3) ndarray
+        Positions; a vertex with ``c`` incident cut edges appears
+        ``max(c, 1)`` times (once per wedge of faces between cut edges; an
+        interior vertex).
+    Fc : (m, 3) ndarray of int64
+        The same faces (same order), re-indexed.
+    parent : (n',) ndarray of int64
+        Original vertex of every new vertex: ``Vc == V[parent]``.
+
+    Raises
+    ------
+    ValueError
+        Bad or non-manifold mesh, an entry of ``edges`` that is not an edge of ``F``.
+
+    Notes
+    -----
+    Corners of the same vertex are glued across every interior edge that is
+    not cut (connected components of a corner graph); each component becomes
+    one new vertex.
+
+    Examples
+    --------
+    >>> from geomlab.meshgen import icosphere
+    >>> V, F = icosphere(1)
+    >>> Vc, Fc, parent = cut_mesh(V, F, [F[0, :2]])      # a single edge: a slit, ends not duplicated
+    >>> Vc.shape[0] - V.shape[0]
+    0
+    >>> path = [F[0, 0], F[0, 1], F[0, 2]]                 # two edges: the middle vertex is duplicated
+    >>> cut_mesh(V, F, np.c_[path[:-1], path[1:]])[0].shape[0] - V.shape[0]
+    1
+    """
+    from .mesh import check_manifold
+    V, F = check_mesh(V, F)
+    F = check_manifold(F)
+    n, m = V.shape[0], F.shape[0]
+    Ecut = np.asarray(edges)
+    if Ecut.size == 0:
+        Ecut = np.zeros((0, 2), dtype=np.int64)
+    if Ecut.ndim != 2 or Ecut.shape[1] != 2:
+        raise ValueError(f"edges: expected a (k, 2) integer array of vertex pairs, got shape {Ecut.shape}")
+    Ecut = as_indices(Ecut.reshape(-1), n, name="edges", allow_empty=True).reshape(-1, 2)
+    h1, h2, key = _halfedge_pairs(F, n)
+    ck = np.minimum(Ecut[:, 0], Ecut[:, 1]) * n + np.maximum(Ecut[:, 0], Ecut[:, 1])
+    known = np.isin(ck, key)
+    if not known.all():
+        bad = Ecut[~known][0].tolist()
+        raise ValueError(f"edges: {bad} is not an edge of the mesh; expected pairs of adjacent vertices")
+    glue = ~np.isin(key[h1], ck)
+    h1, h2 = h1[glue], h2[glue]
+    Fr = F.ravel()
+
+    def corner(h, vert):
+        c0 = h
+        c1 = 3 * (h // 3) + (h % 3 + 1) % 3
+        return np.where(Fr[c0] == vert, c0, c1)
+
+    a = Fr[h1]
+    b = F[:, [1, 2, 0]].ravel()[h1]
+    rows = np.concatenate([corner(h1, a), corner(h1, b)])
+    cols = np.concatenate([corner(h2, a), corner(h2, b)])
+    G = sp.coo_matrix((np.ones(rows.size), (rows, cols)), shape=(3 * m, 3 * m))
+    _, lab = connected_components(G, directed=False)
+    # renumber: new vertices ordered by (original vertex, first corner)
+    first = np.full(lab.max() + 1, 3 * m)
+    np.minimum.at(first, lab, np.arange(3 * m))
+    par = Fr[first]
+    order = np.lexsort((first, par))
+    new = np.empty_like(order)
+    new[order] = np.arange(order.size)
+    Fc = new[lab].reshape(m, 3).astype(np.int64)
+    parent = par[order].astype(np.int64)
+    return V[parent], Fc, parent
+
+
+def cut_to_disk(V, F) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    r"""Cut a closed orientable mesh into a topological disk (§11.6).
+
+    Parameters
+    ----------
+    V : (n, 3) ndarray of float
+    F : (m, 3) ndarray of int
+        Closed, connected, manifold, orientable; or already a disk (returned
+        unchanged with ``parent = arange(n)``).
+
+    Returns
+    -------
+    Vc, Fc, parent
+        As :func:`cut_mesh` with the edges of :func:`cut_graph`.  ``(Vc, Fc)``
+        has one boundary loop and :math:`\chi = 1`.
+
+    Raises
+    ------
+    ValueError
+        As :func:`cut_graph`.
+
+    Examples
+    --------
+    >>> from geomlab.meshgen import torus
+    >>> V, F = torus(n_major=12, n_minor=6)
+    >>> Vc, Fc, parent = cut_to_disk(V, F)
+    >>> boundary_loop(Fc).size > 0 and bool(np.array_equal(Vc, V[parent]))
+    True
+    """
+    V, F = check_mesh(V, F)
+    from .mesh import boundary_edges
+    if boundary_edges(F).shape[0]:
+        boundary_loop(F)                              # raises unless a disk
+        return V.copy(), F.copy(), np.arange(V.shape[0])
+    return cut_mesh(V, F, cut_graph(V, F))
+
+
+def seam_edges(F, parent) -> np.ndarray:
+    r"""Boundary edges of a cut mesh that were interior edges before the cut (the seams), §11.6.
+
+    Parameters
+    ----------
+    F : (m, 3) array_like of int
+        Faces of the cut mesh.
+    parent : (n',) array_like of int
+        Original vertex of every cut-mesh vertex (from :func:`cut_mesh`).
+
+    Returns
+    -------
+    S : (s, 2) ndarray of int64
+        Seam edges in cut-mesh indices (each original cut edge appears twice,
+        once per side).
+
+    Examples
+    --------
+    >>> from geomlab.meshgen import torus
+    >>> V, F = torus(n_major=12, n_minor=6)
+    >>> Vc, Fc, parent = cut_to_disk(V, F)
+    >>> S = seam_edges(Fc, parent)
+    >>> S.shape[0] == 2 * cut_graph(V, F).shape[0]
+    True
+    """
+    from .mesh import boundary_edges
+    from ._validate import as_faces
+    F = as_faces(F)
+    parent = np.asarray(parent, dtype=np.int64)
+    if parent.ndim != 1 or parent.size <= F.max():
+        raise ValueError(f"parent: expected a (n',) array with an entry for each of the {int(F.max()) + 1} vertices")
+    B = boundary_edges(F)
+    P = np.sort(parent[B], axis=1)
+    n0 = int(parent.max()) + 1
+    # an original edge is interior iff it is used by two faces of the cut mesh in total
+    a, b = parent[F].ravel(), parent[F][:, [1, 2, 0]].ravel()
+    k = np.minimum(a, b) * n0 + np.maximum(a, b)
+    uk, cnt = np.unique(k, return_counts=True)
+    pk = P[:, 0] * n0 + P[:, 1]
+    interior = cnt[np.searchsorted(uk, pk)] == 2
+    return B[interior]
+
+
+# ----------------------------------------------------------------------------- example mesh
+
+def obtuse_disk(n_points: int = 80, *, stretch: float = 30.0, seed: int = 2):
+    r"""A planar disk triangulation full of obtuse triangles, where cotan weights go negative (§11.3).
+
+    Parameters
+    ----------
+    n_points : int, >= 4
+        Random points in the unit square (seeded).
+    stretch : float, > 0
+        The points are Delaunay-triangulated after scaling y by ``1/stretch``:
+        the triangulation is far from Delaunay in the true metric, with long
+        obtuse triangles.
+    seed : int
+
+    Returns
+    -------
+    V : (n_points, 3) ndarray, z = 0
+    F : (m, 3) ndarray of int64, counter-clockwise (normals +z); a disk whose
+        boundary is the convex hull.
+
+    Notes
+    -----
+    With the defaults (80 points, stretch 30, seed 2) the harmonic map to the
+    unit circle flips 3 triangles, while Tutte (uniform) and mean-value maps
+    flip none — Tutte's theorem needs *positive* weights.
+
+    Examples
+    --------
+    >>> V, F = obtuse_disk()
+    >>> int(flipped(F, tutte(V, F, weights="cotan")).sum()) > 0, int(flipped(F, tutte(V, F)).sum())
+    (True, 0)
+    """
+    from scipy.spatial import Delaunay
+    from ._validate import as_nonnegative_int, as_positive
+    k = as_nonnegative_int(n_points, name="n_points", minimum=4)
+    s = as_positive(stretch, name="stretch")
+    X = np.random.default_rng(int(seed)).random((k, 2))
+    T = Delaunay(X * [1.0, 1.0 / s]).simplices.astype(np.int64)
+    T = np.where((uv_signed_areas(T, X) < 0)[:, None], T[:, [0, 2, 1]], T)
+    return np.c_[X, np.zeros(k)], np.ascontiguousarray(T)
