@@ -68,8 +68,8 @@ _LAPLACIANS = ("cotan", "uniform")
 
 
 def _spd_solver(A):
-    from .smoothing import _SPDSolver        # the one shared sparse Cholesky helper
-    return _SPDSolver(A, method="cholesky")
+    from .linalg import SPDSolver
+    return SPDSolver(A, method="cholesky")
 
 
 # ----------------------------------------------------------------------------- helpers

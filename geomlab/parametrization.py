@@ -87,8 +87,8 @@ _SPACINGS = ("uniform", "chord")
 
 
 def _spd_solver(A):
-    from .smoothing import _SPDSolver        # the one shared sparse Cholesky helper
-    return _SPDSolver(A, method="cholesky")
+    from .linalg import SPDSolver
+    return SPDSolver(A, method="cholesky")
 
 
 # ----------------------------------------------------------------------------- topology checks

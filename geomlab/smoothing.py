@@ -48,6 +48,7 @@ from scipy.sparse.csgraph import connected_components
 
 from ._validate import as_choice, as_indices, as_nonnegative_int, as_positive, check_mesh
 from .laplacian import laplacian_and_mass, uniform_laplacian
+from .linalg import SPDSolver
 
 __all__ = [
     "explicit",
@@ -128,78 +129,6 @@ class _Operator:
         Y = (self.W @ X) / self.m[:, None]
         Y[self.fixed] = 0.0
         return Y
-
-
-class _SPDSolver:
-    """Solve ``A x = b`` for a fixed sparse SPD matrix; Cholesky (cholespy) or warm-started PCG.
-
-    ``method="cholesky"`` factorizes once (cholespy's sparse Cholesky when it is
-    installed, else SuperLU); ``"cg"`` runs a Jacobi-preconditioned conjugate
-    gradient on all right-hand sides at once, warm-started from ``x0``, and
-    falls back to the factorization if it has not converged after ``maxiter``.
-    """
-
-    def __init__(self, A, *, method="cholesky", rtol=1e-9, maxiter=2000):
-        self.A = A.tocsr()
-        self.method = method
-        self.rtol, self.maxiter = rtol, maxiter
-        self._chol = None
-        self._dinv = 1.0 / self.A.diagonal()
-        if method == "cholesky":
-            self._factorize()
-
-    def _factorize(self):
-        n = self.A.shape[0]
-        try:
-            import cholespy
-        except ImportError:                              # pragma: no cover - optional dependency
-            lu = spla.splu(self.A.tocsc())
-            self._chol = lambda B: lu.solve(B)
-            return
-        Lo = sp.tril(self.A).tocsr()
-        s = cholespy.CholeskySolverD(n, Lo.indptr.astype(np.int32), Lo.indices.astype(np.int32),
-                                     np.ascontiguousarray(Lo.data, dtype=np.float64), cholespy.MatrixType.CSR)
-
-        def solve(B):
-            B = np.ascontiguousarray(B, dtype=np.float64)
-            X = np.zeros_like(B)
-            s.solve(B, X)
-            return X
-        self._chol = solve
-
-    def solve(self, B, x0=None):
-        B = np.asarray(B, dtype=np.float64)
-        if self.method == "cg":
-            X, ok = self._pcg(B.reshape(B.shape[0], -1), None if x0 is None else x0.reshape(B.shape[0], -1))
-            if ok:
-                return X.reshape(B.shape)
-            if self._chol is None:
-                self._factorize()
-        return self._chol(B)
-
-    def _pcg(self, B, X):
-        A, dinv = self.A, self._dinv[:, None]
-        X = np.zeros_like(B) if X is None else np.array(X, dtype=np.float64)
-        R = B - A @ X
-        bn = np.linalg.norm(B, axis=0)
-        tol = self.rtol * np.where(bn > 0, bn, 1.0)
-        Z = dinv * R
-        P = Z.copy()
-        rz = np.einsum("ij,ij->j", R, Z)
-        for _ in range(self.maxiter):
-            if np.all(np.linalg.norm(R, axis=0) <= tol):
-                return X, True
-            AP = A @ P
-            pap = np.einsum("ij,ij->j", P, AP)
-            alpha = np.divide(rz, pap, out=np.zeros_like(rz), where=pap > 0)
-            X += alpha * P
-            R -= alpha * AP
-            Z = dinv * R
-            rz_new = np.einsum("ij,ij->j", R, Z)
-            beta = np.divide(rz_new, rz, out=np.zeros_like(rz), where=rz > 0)
-            P = Z + beta * P
-            rz = rz_new
-        return X, bool(np.all(np.linalg.norm(R, axis=0) <= tol))
 
 
 def _validate_mesh(V, F):
@@ -441,7 +370,7 @@ class ImplicitSmoother:
         fixedi = np.flatnonzero(op.fixed)
         self._Wfc = op.W[free][:, fixedi].tocsr() if fixedi.size else sp.csr_matrix((free.size, 0))
         A = (sp.diags(op.m[free]) - self.dt * op.Wff).tocsr()
-        self._solver = _SPDSolver(A, method=solver) if free.size else None
+        self._solver = SPDSolver(A, method=solver) if free.size else None
 
     def step(self, X=None) -> np.ndarray:
         """One backward-Euler step from positions ``X`` (n, 3) (default: the input ``V``)."""
@@ -584,7 +513,7 @@ class SpectralBasis:
             s = 1.0 / np.sqrt(m)
             Sm = (sp.diags(s) @ K @ sp.diags(s)).tocsr()
             sigma = -1e-6 * float(np.mean(Sm.diagonal()))
-            chol = _SPDSolver((Sm - sigma * sp.eye(n)).tocsr(), method="cholesky")
+            chol = SPDSolver((Sm - sigma * sp.eye(n)).tocsr(), method="cholesky")
             OPinv = spla.LinearOperator((n, n), matvec=chol.solve, dtype=np.float64)
             lam, psi = spla.eigsh(Sm, k=k_max, sigma=sigma, which="LM", OPinv=OPinv, v0=np.ones(n))
             order = np.argsort(lam)
@@ -699,7 +628,7 @@ class OptimizationSmoother:
         if w not in self._cache:
             if len(self._cache) >= 8:
                 self._cache.pop(next(iter(self._cache)))
-            self._cache[w] = _SPDSolver(self._Kff + w * sp.diags(op.m[free]), method="cholesky")
+            self._cache[w] = SPDSolver(self._Kff + w * sp.diags(op.m[free]), method="cholesky")
         rhs = w * op.m[free, None] * V[free]
         if self._Kfc.shape[1]:
             rhs -= self._Kfc @ V[op.fixed]
@@ -821,5 +750,5 @@ def fair(V, F, fixed, *, order: int = 2, laplacian: str = "cotan") -> np.ndarray
     K = _energy_matrix(op, order)
     fixedi = np.flatnonzero(mask)
     rhs = -(K[free][:, fixedi] @ V[fixedi])
-    X[free] = _SPDSolver(K[free][:, free], method="cholesky").solve(rhs)
+    X[free] = SPDSolver(K[free][:, free], method="cholesky").solve(rhs)
     return X

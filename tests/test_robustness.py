@@ -161,9 +161,6 @@ NONMANIFOLD = {"pinch", "pinch_boundary", "fin", "duplicates", "all"}
 
 # Known bugs (strict xfail): (algorithm, variant) -> reason
 KNOWN_BUGS = {
-    ("heat_distance", "unreferenced"):
-        "heat: unreferenced vertices make M - tL_w singular; cholespy raises "
-        "ValueError('Matrix is not positive definite!') which names neither the vertices nor the problem",
     ("fast_marching", "degenerate"):
         "fast_marching: RuntimeWarning 'invalid value encountered in divide' from "
         "FastMarching._split (normalising the cross product of a zero-area face)",

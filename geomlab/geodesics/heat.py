@@ -22,38 +22,11 @@ import scipy.sparse as sp
 
 from .._validate import as_choice, as_positive
 from ..functions import _divergence, face_gradient, vertex_divergence
+from ..linalg import SPDSolver
 from ..laplacian import _hat_gradients, cotan_laplacian, mass_matrix
 from ._support import prepare_mesh
 
 __all__ = ["HeatSolver", "heat_distance", "face_gradient", "vertex_divergence"]
-
-
-# ----------------------------------------------------------------------------- linear algebra
-
-class _SPDSolver:
-    """Sparse Cholesky factorisation of an SPD matrix (cholespy, else SuperLU)."""
-
-    def __init__(self, A: sp.spmatrix):
-        A = sp.csr_matrix(A)
-        self.n = A.shape[0]
-        try:
-            from cholespy import CholeskySolverD, MatrixType
-            A.sort_indices()
-            self._chol = CholeskySolverD(self.n, A.indptr.astype(np.int32), A.indices.astype(np.int32),
-                                         np.ascontiguousarray(A.data, dtype=np.float64), MatrixType.CSR)
-            self.backend = "cholespy"
-        except ImportError:  # pragma: no cover - cholespy is a dependency
-            from scipy.sparse.linalg import splu
-            self._lu = splu(sp.csc_matrix(A))
-            self.backend = "scipy-splu"
-
-    def solve(self, b: np.ndarray) -> np.ndarray:
-        b = np.ascontiguousarray(b, dtype=np.float64)
-        if self.backend == "cholespy":
-            x = np.empty_like(b)
-            self._chol.solve(b, x)
-            return x
-        return self._lu.solve(b)  # pragma: no cover
 
 
 # ----------------------------------------------------------------------------- solver
@@ -134,20 +107,23 @@ class HeatSolver:
         Mi = self._M.diagonal()
         lam = float(np.mean(-self._Lw.diagonal()) / max(np.mean(Mi), 1e-300))
         self._eps = 1e-10 * lam
-        self._poisson = _SPDSolver(-self._Lw + self._eps * self._M)
+        # unreferenced vertices have empty rows: a unit diagonal decouples them (distance inf)
+        self._unreferenced = np.bincount(F.ravel(), minlength=self.n) == 0
+        self._pad = sp.diags(self._unreferenced.astype(float))
+        self._poisson = SPDSolver(-self._Lw + self._eps * self._M + self._pad)
         self._set_heat_solvers()
 
     # heat factorisation(s) depend on t only
     def _set_heat_solvers(self):
-        A = (self._M - self.t * self._Lw).tocsr()
+        A = (self._M - self.t * self._Lw + self._pad).tocsr()
         bnd = self._boundary_vertices
         use_n = self.boundary in ("average", "neumann") or not bnd.any()
         use_d = self.boundary in ("average", "dirichlet") and bnd.any()
-        self._heat_n = _SPDSolver(A) if use_n else None
+        self._heat_n = SPDSolver(A) if use_n else None
         if use_d:
             self._interior = np.flatnonzero(~bnd)
             Aii = A[self._interior][:, self._interior]
-            self._heat_d = _SPDSolver(Aii) if len(self._interior) else None
+            self._heat_d = SPDSolver(Aii) if len(self._interior) else None
         else:
             self._heat_d = None
         self.backend = self._poisson.backend
@@ -197,8 +173,9 @@ class HeatSolver:
         nrm = np.linalg.norm(g, axis=1)
         X = -np.divide(g, nrm[:, None], out=np.zeros_like(g), where=nrm[:, None] > 0)
         div = _divergence(self._G, self._A, self.F, X, self.n)
-        phi = self._poisson.solve(-div)
-        return self._shift(phi, faces, bary)
+        phi = self._shift(self._poisson.solve(-div), faces, bary)
+        phi[self._unreferenced] = np.inf
+        return phi
 
     def _shift(self, phi, faces, bary):
         # the constant makes phi agree (barycentric average) with the in-face Euclidean
