@@ -252,9 +252,6 @@ def test_exact_distance_caps_and_needles():
     assert np.all(d <= dijkstra(V, F, _source(F)) + 1e-12)
 
 
-@pytest.mark.xfail(strict=True, reason="geodesics.exact: two coincident vertices (a zero-length edge) crash "
-                   "ExactGeodesics._propagate_window with ZeroDivisionError ('ux, uy = dx / Lt, dy / Lt', "
-                   "exact.py ~l.390); with caps+needles too it returns d > Dijkstra (by 0.58) after a RuntimeWarning")
 @pytest.mark.parametrize("seed", [0, 3])
 def test_exact_distance_coincident_vertices(seed):
     V, F = rm.scan(400, seed=3)

@@ -229,6 +229,13 @@ class ExactGeodesics:
         ne = E.shape[0]
         A, B = V[E[:, 0]], V[E[:, 1]]
         L = np.linalg.norm(B - A, axis=1)
+        scale = float(np.mean(L)) if L.size else 1.0
+        short = np.flatnonzero(L <= 1e-12 * scale)
+        if short.size:
+            raise ValueError(f"F: edge(s) {E[short[:10]].tolist()} have zero length (coincident vertices), "
+                             "so their faces are degenerate and cannot be unfolded by the exact method; "
+                             "merge the vertices with geomlab.io.merge_duplicate_vertices, or use "
+                             "heat_distance / fast_marching")
         self._L = L.tolist()
         D = (B - A) / L[:, None]
         self._dir = D
