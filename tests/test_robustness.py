@@ -161,9 +161,6 @@ NONMANIFOLD = {"pinch", "pinch_boundary", "fin", "duplicates", "all"}
 
 # Known bugs (strict xfail): (algorithm, variant) -> reason
 KNOWN_BUGS = {
-    ("fast_marching", "degenerate"):
-        "fast_marching: RuntimeWarning 'invalid value encountered in divide' from "
-        "FastMarching._split (normalising the cross product of a zero-area face)",
 }
 
 
@@ -264,9 +261,6 @@ def test_exact_distance_coincident_vertices(seed):
     assert np.isfinite(d).all() and np.all(d <= dijkstra(V, F, _source(F)) + 1e-12)
 
 
-@pytest.mark.xfail(strict=True, reason="fast_marching (unfold=True) violates T(w) <= T(u) + |uw| on an edge of the "
-                   "clean noisy scan: vertex 184 of scan(1000) gets 0.582 while its neighbour 178 has "
-                   "0.402 at edge length 0.106 (Dijkstra 0.511, exact 0.457); unfold=False is fine")
 def test_fast_marching_is_1_lipschitz_along_edges():
     V, F = rm.scan(1000, seed=0)
     d = fast_marching(V, F, 0)

@@ -209,9 +209,12 @@ class FastMarching:
         V, topo = self.V, self._topo
         C3 = V[c]
         e1 = V[a] - C3
-        x = e1 / np.linalg.norm(e1)
         nrm = np.cross(e1, V[b] - C3)
-        y = np.cross(nrm / np.linalg.norm(nrm), x)
+        ln, lz = np.linalg.norm(e1), np.linalg.norm(nrm)
+        if ln == 0 or lz == 0:
+            return None              # a degenerate face has no plane to unfold in: edge updates only
+        x = e1 / ln
+        y = np.cross(nrm / lz, x)
         P = {a: np.array([e1 @ x, 0.0]), b: np.array([(V[b] - C3) @ x, (V[b] - C3) @ y])}
         ua, ub = P[a] / np.linalg.norm(P[a]), P[b] / np.linalg.norm(P[b])
         # the section: directions d with d.ua >= 0 and d.ub >= 0 (both halves acute)
@@ -224,6 +227,8 @@ class FastMarching:
             if h < 0:
                 return None
             r = int(next(v for v in self.F[h] if v != p and v != q))
+            if r == c or r in P:
+                return None          # the strip wrapped around: no valid unfolding, keep the edge updates
             # place r: |R - P_p| = |r - p|, |R - P_q| = |r - q|, on the far side from C
             Pp, Pq = P[p], P[q]
             dpq = Pq - Pp
