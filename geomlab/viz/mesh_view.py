@@ -16,6 +16,7 @@ keeps three.js' ``faceIndex`` of a ray hit equal to the row of ``F``.
 """
 from __future__ import annotations
 
+import weakref
 from dataclasses import dataclass
 from typing import Callable
 
@@ -41,9 +42,8 @@ def face_normals(V, F) -> np.ndarray:
 def vertex_normals(V, F) -> np.ndarray:
     """Area-weighted unit vertex normals, shape (n, 3) (zero for isolated vertices)."""
     N = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])   # 2 * area * unit normal
-    acc = np.zeros_like(V)
-    for k in range(3):
-        np.add.at(acc, F[:, k], N)
+    n_v, idx = V.shape[0], F.ravel()
+    acc = np.stack([np.bincount(idx, weights=np.repeat(N[:, c], 3), minlength=n_v) for c in range(3)], axis=1)
     n = np.linalg.norm(acc, axis=1, keepdims=True)
     return np.divide(acc, n, out=np.zeros_like(acc), where=n > 0)
 
@@ -232,6 +232,9 @@ class MeshView:
     True
     """
 
+    #: every live MeshView (the browser tests inspect them from the kernel)
+    instances: "weakref.WeakSet[MeshView]" = weakref.WeakSet()
+
     def __init__(self, V, F, *, scalars=None, colors=None, cmap="viridis", vmin=None, vmax=None,
                  shading="smooth", wireframe=False, legend=True, width=600, height=420,
                  background="#ffffff", pickable=False, up=(0.0, 1.0, 0.0)):
@@ -313,6 +316,7 @@ class MeshView:
         # lets the browser tests find this view's canvas (tests/browser)
         self.widget.add_class("geomlab-meshview")
         self.widget.add_class(f"geomlab-mv-{self.renderer.model_id}")
+        MeshView.instances.add(self)
         self._refresh_legend()
 
     # ----------------------------------------------------------------- display
