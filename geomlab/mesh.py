@@ -25,7 +25,7 @@ from scipy.sparse.csgraph import connected_components as _cc
 from ._validate import as_faces
 
 __all__ = [
-    "edges", "face_edges", "edge_face_counts", "boundary_edges", "boundary_loops",
+    "edges", "face_edges", "edge_face_counts", "boundary_edges", "boundary_vertices", "boundary_loops",
     "connected_components", "nonmanifold_edges", "nonmanifold_vertices",
     "is_edge_manifold", "is_vertex_manifold", "check_manifold", "inconsistent_edges",
     "is_oriented", "is_orientable",
@@ -147,6 +147,35 @@ def boundary_edges(F) -> np.ndarray:
     E, fe = _edge_map(F)
     cnt = np.bincount(fe.ravel(), minlength=E.shape[0])
     return E[cnt == 1]
+
+
+def boundary_vertices(F, *, n_vertices: int | None = None) -> np.ndarray:
+    """Boolean mask of the vertices on a boundary edge (§2.1.2).
+
+    Parameters
+    ----------
+    F : (m, 3) array_like of int
+    n_vertices : int, optional
+        Length of the mask (default ``F.max() + 1``).
+
+    Returns
+    -------
+    mask : (n,) ndarray of bool
+        ``True`` at the endpoints of :func:`boundary_edges`; use
+        ``np.flatnonzero(mask)`` for indices.
+
+    Examples
+    --------
+    >>> boundary_vertices([[0, 1, 2], [1, 3, 2], [0, 2, 4]], n_vertices=6).tolist()
+    [True, True, True, True, True, False]
+    """
+    F = _faces(F)
+    n = int(F.max()) + 1 if n_vertices is None else int(n_vertices)
+    if n < int(F.max()) + 1:
+        raise ValueError(f"n_vertices: {n} is smaller than the largest vertex index + 1 ({int(F.max()) + 1})")
+    mask = np.zeros(n, dtype=bool)
+    mask[boundary_edges(F).ravel()] = True
+    return mask
 
 
 def _directed_boundary(F: np.ndarray):

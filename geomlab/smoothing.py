@@ -77,10 +77,8 @@ def _check_manifold(F):
 
 
 def _boundary_vertices(F, n):
-    from .mesh import boundary_edges
-    mask = np.zeros(n, dtype=bool)
-    mask[boundary_edges(F).ravel()] = True
-    return mask
+    from .mesh import boundary_vertices
+    return boundary_vertices(F, n_vertices=n)
 
 
 class _Operator:

@@ -218,14 +218,8 @@ def boundary_vertices(F, *, n_vertices: int | None = None) -> np.ndarray:
     >>> boundary_vertices([[0, 1, 2], [0, 2, 3]]).tolist()
     [True, True, True, True]
     """
-    from .._validate import as_faces
-    F = as_faces(F)
-    n = int(F.max()) + 1 if n_vertices is None else int(n_vertices)
-    key = np.sort(F[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1)
-    E, cnt = np.unique(key, axis=0, return_counts=True)
-    mask = np.zeros(n, dtype=bool)
-    mask[E[cnt == 1].ravel()] = True
-    return mask
+    from ..mesh import boundary_vertices as _mesh_boundary_vertices
+    return _mesh_boundary_vertices(F, n_vertices=n_vertices)
 
 
 def angle_defect(V, F) -> np.ndarray:
