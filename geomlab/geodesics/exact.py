@@ -284,6 +284,7 @@ class ExactGeodesics:
         self._Flist = F.tolist()
         self.distance = None
         self._W = None
+        self._windows_cache = None                  # (self._W, windows) of the last propagation
 
     # ------------------------------------------------------------------ propagation
     def propagate(self, sources, *, max_windows: int | None = None) -> "ExactGeodesics":
@@ -493,11 +494,14 @@ class ExactGeodesics:
         """The windows on every edge after :meth:`propagate`: ``windows[e]`` a list of ExactWindow."""
         if self._W is None:
             raise ValueError("windows: call propagate(sources) first")
+        if self._windows_cache is not None and self._windows_cache[0] is self._W:
+            return self._windows_cache[1]
         out = []
         for lst in self._W:
             lst.sort(key=lambda o: o.b0)
             out.append([ExactWindow(o.e, o.b0, o.b1, o.at(o.b0), o.at(o.b1), o.sigma, o.side,
                                     (o.sx, o.sy), o.src) for o in lst])
+        self._windows_cache = (self._W, out)       # built once per propagation
         return out
 
     def wavefront(self, levels):
