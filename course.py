@@ -48,8 +48,10 @@ def ensure_env(extras: str) -> None:
 
 def lab(args) -> int:
     ensure_env("")
+    # localhost only, token authentication left on (JupyterLab's default); root (containers) needs --allow-root
+    extra = ["--allow-root"] if hasattr(os, "geteuid") and os.geteuid() == 0 else []
     return run(PY, "-m", "jupyter", "lab", "--ServerApp.ip=127.0.0.1",
-               "--ServerApp.root_dir=" + str(ROOT), FIRST_NOTEBOOK, *args)
+               "--ServerApp.root_dir=" + str(ROOT), *extra, FIRST_NOTEBOOK, *args)
 
 
 def test(args) -> int:

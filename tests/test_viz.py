@@ -49,6 +49,12 @@ def test_buffers_are_float32_unindexed_corners(view):
     assert view.picker.controlling is view.mesh
 
 
+def test_instances_registry(view):
+    assert view in MeshView.instances
+    assert "geomlab-meshview" in view.widget._dom_classes
+    assert f"geomlab-mv-{view.renderer.model_id}" in view.widget._dom_classes
+
+
 def test_widget_is_container_with_renderer(view):
     import ipywidgets as W
     import pythreejs as p3
