@@ -718,8 +718,9 @@ def topology(F) -> dict:
     manifold = bool(np.all(cnt <= 2) and np.all(_fans_per_vertex(F, fe, E.shape[0]) <= 1))
     orientable = bool(is_orientable(F)) if np.all(cnt <= 2) else False
     b = len(boundary_loops(F)) if manifold else None
-    g = genus(F) if (manifold and orientable) else None
-    return dict(v=v, e=e, f=f, chi=v - e + f, c=c, b=b, manifold=manifold,
+    chi = v - e + f
+    g = (2 * c - b - chi) // 2 if (manifold and orientable) else None     # chi = 2(c - g) - b
+    return dict(v=v, e=e, f=f, chi=chi, c=c, b=b, manifold=manifold,
                 orientable=orientable, genus=g)
 
 
