@@ -29,10 +29,14 @@ planar polygons.
 
 Seams
 -----
-A textured OBJ duplicates every vertex on a texture seam (one copy per
-(position, uv) pair).  ``load_mesh(path, merge_seams=True)`` merges vertices
-with bit-identical positions; :func:`merge_duplicate_vertices` does the same
-on arrays and returns the index map (and hence how many were merged).
+Many exporters (and every format with per-vertex texture coordinates) write one
+vertex per (position, uv) pair, so vertices along a texture seam are duplicated
+and the mesh falls apart into charts.  ``load_mesh(path, merge_seams=True)``
+merges vertices with bit-identical positions; :func:`merge_duplicate_vertices`
+does the same on arrays and returns the index map (and hence how many were
+merged).  An OBJ whose faces share ``v`` entries and differ only in their
+``vt`` indices (``f 1/1 2/7 3/3``) is read with the shared positions, i.e.
+already without seams; texture coordinates are not kept.
 """
 from __future__ import annotations
 
