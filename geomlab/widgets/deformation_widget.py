@@ -17,6 +17,7 @@ import numpy as np
 
 from .. import deformation as D
 from .._validate import as_choice, as_indices, check_mesh
+from ._params import clamped_param
 
 __all__ = ["DeformationWidget", "PARAMS", "bumpy_plate"]
 
@@ -155,16 +156,10 @@ class DeformationWidget:
     # ----------------------------------------------------------------- public event handlers
     def set_param(self, name: str, value) -> None:
         """Set a slider value (:data:`PARAMS`); clamped to its range, NaN / non-numbers ignored."""
-        as_choice(name, tuple(PARAMS), name="name")
-        try:
-            v = float(value)
-        except (TypeError, ValueError):
+        v = clamped_param(PARAMS, name, value, integer=name == "iterations")
+        if v is None:
             return
-        if not np.isfinite(v):
-            return
-        lo, hi, _ = PARAMS[name]
-        v = float(np.clip(v, lo, hi))
-        self.params[name] = int(round(v)) if name == "iterations" else v
+        self.params[name] = v
         self._sync(name, self.params[name])
         self._update()
 

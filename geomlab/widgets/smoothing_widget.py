@@ -16,6 +16,7 @@ import numpy as np
 
 from .. import smoothing as S
 from .._validate import as_choice, check_mesh
+from ._params import clamped_param
 
 __all__ = ["SmoothingWidget", "METHODS", "PARAMS"]
 
@@ -206,18 +207,10 @@ class SmoothingWidget:
 
     def set_param(self, name: str, value) -> None:
         """Set a parameter of :data:`PARAMS`; out-of-range or non-finite values are clamped/ignored."""
-        as_choice(name, tuple(PARAMS), name="name")
-        try:
-            v = float(value)
-        except (TypeError, ValueError):
+        v = clamped_param(PARAMS, name, value, hi=self.k_max if name == "k" else None,
+                          integer=name in ("iterations", "k"))
+        if v is None:
             return
-        if not np.isfinite(v):
-            return
-        lo, hi, _ = PARAMS[name]
-        hi = self.k_max if name == "k" else hi
-        v = min(max(v, lo), hi)
-        if name in ("iterations", "k"):
-            v = int(round(v))
         if name == "lam" and self.params["mu"] >= -v:      # keep 0 < lam < -mu
             self.params["mu"] = max(PARAMS["mu"][0], -v - 0.01)
         if name == "mu" and v >= -self.params["lam"]:
