@@ -206,8 +206,6 @@ for _name in ALGORITHMS:
 @pytest.mark.parametrize("name,variant", CASES)
 def test_algorithm_on_variant(mid, name, variant):
     V, F, info = mid[variant]
-    if name == "fast_marching" and variant not in ("clean", "degenerate", "floating", "fin"):
-        pytest.skip("fast marching is a Python loop: run on a few variants only (time budget)")
     _check_call(name, variant, V, F, info)
 
 
