@@ -1,7 +1,7 @@
 """geomlab against independent implementations (libigl, trimesh, potpourri3d, pygeodesic, scipy).
 
-Each library is optional (``pytest.importorskip``; they are in the ``bench``
-extra).  Meshes: the irregular noisy scan (``tests/robust_meshes.scan``), a
+The libraries are installed by the ``test`` extra (so CI always compares);
+outside it each is optional (``pytest.importorskip``).  Meshes: the irregular noisy scan (``tests/robust_meshes.scan``), a
 smooth icosphere, and the nasty variants wherever the reference is defined
 (libigl returns NaN/inf on zero-area faces, trimesh's defects use
 ``2 pi - sum theta`` on the boundary as well).
