@@ -123,12 +123,12 @@ def test_windows_cover_edges_and_encode_distance():
         for w in ws:
             if w.b1 - w.b0 > 1e-6:
                 mid = 0.5 * (w.b0 + w.b1)
-                d = window_distance(mid, w.b0, w.b1, w.d0 - w.sigma, w.d1 - w.sigma, sigma=w.sigma)
+                d = window_distance(mid, w.b0, w.b1, w.d0, w.d1, sigma=w.sigma)
                 assert d == pytest.approx(w.sigma + np.hypot(mid - w.source[0], w.source[1]), abs=1e-9)
     # distances at the edge end points agree with the vertex distances
     for e in range(0, len(W), 7):
         i, j = g.edges[e]
-        assert W[e][0].d0 >= g.distance[i] - 1e-12 and W[e][-1].d1 >= g.distance[j] - 1e-12
+        assert W[e][0].sigma + W[e][0].d0 >= g.distance[i] - 1e-12 and W[e][-1].sigma + W[e][-1].d1 >= g.distance[j] - 1e-12
 
 
 def test_multiple_sources_is_minimum():

@@ -54,7 +54,10 @@ class ExactWindow:
     b0, b1 : float
         End points of the window (arc length along the edge).
     d0, d1 : float
-        Geodesic distance at ``b0`` and ``b1``.
+        Distances from the window's pseudo-source to ``b0`` and ``b1`` (Surazhsky
+        et al.'s convention, without ``sigma``: the geodesic distance at ``b0``
+        is ``sigma + d0``), so that ``window_distance(x, b0, b1, d0, d1, sigma=sigma)``
+        evaluates the window.
     sigma : float
         Distance from the source to the window's pseudo-source.
     tau : int
@@ -499,7 +502,7 @@ class ExactGeodesics:
         out = []
         for lst in self._W:
             lst.sort(key=lambda o: o.b0)
-            out.append([ExactWindow(o.e, o.b0, o.b1, o.at(o.b0), o.at(o.b1), o.sigma, o.side,
+            out.append([ExactWindow(o.e, o.b0, o.b1, o.at(o.b0) - o.sigma, o.at(o.b1) - o.sigma, o.sigma, o.side,
                                     (o.sx, o.sy), o.src) for o in lst])
         self._windows_cache = (self._W, out)       # built once per propagation
         return out
