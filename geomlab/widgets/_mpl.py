@@ -37,6 +37,7 @@ class FigureView:
             self.widget = canvas
         else:
             self.widget = W.Image(format="png")
+            plt.close(self.fig)          # rendered by savefig only: pyplot need not keep it alive
         self.n_redraws = 0
 
     def redraw(self) -> None:
