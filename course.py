@@ -6,6 +6,7 @@
     python3 course.py strip   # remove outputs and widget state from notebooks/ (before committing)
     python3 course.py html    # execute every chapter into a static site (build/site, 3D views as pictures)
     python3 course.py link    # print the nbgitpuller link for a JupyterHub (see deploy/INSTRUCTOR.md)
+    python3 course.py grade DIR --out grades.csv   # grade a class's submitted notebooks (instructor/README.md)
 
 The virtual environment lives in ``.venv`` next to this file; it is created
 once and reused (re-installed when ``pyproject.toml`` changes).
@@ -148,8 +149,16 @@ def strip(args) -> int:
     return run(PY, "-m", "geomlab.notebook_tools", "strip", *(args or ["notebooks"]))
 
 
+def grade(args) -> int:
+    """Execute each submitted notebook in DIR headless and write the points (see geomlab/grading.py)."""
+    ensure_env(LAB_EXTRAS)
+    # DIR and --out are relative to where the instructor typed the command
+    print("+", PY, "-m geomlab.grading", *args, flush=True)
+    return subprocess.call([str(PY), "-m", "geomlab.grading", *args], cwd=os.getcwd())
+
+
 def main(argv) -> int:
-    cmds = {"lab": lab, "test": test, "strip": strip, "html": html, "link": link}
+    cmds = {"lab": lab, "test": test, "strip": strip, "html": html, "link": link, "grade": grade}
     if not argv or argv[0] not in cmds:
         print(__doc__)
         return 2

@@ -431,7 +431,7 @@ def check_function(student: Callable, reference: Callable, cases: Sequence[Case]
         spent += time.perf_counter() - t0
         if problem is None:
             if got is None and expected is not None:
-                problem = "returned None: did you forget `return`?"
+                problem = "returned None (did you forget `return`?)"
             else:
                 problem = compare(got, expected)
         if problem is None:
@@ -444,8 +444,10 @@ def check_function(student: Callable, reference: Callable, cases: Sequence[Case]
                 how = f" Inputs: ({shown})."
             elif reproduce:
                 how = f" Inputs: {reproduce.format(i=i)}."
-        outcomes.append(CaseOutcome(i, case.label, False, f"{where}: the result {problem}.{how}"
-                                    if not problem.startswith("raised") else f"{where}: {problem}.{how}", hidden))
+        problem = problem.rstrip(". ")
+        if not problem.startswith(("raised", "returned")):
+            problem = f"the result {problem}"
+        outcomes.append(CaseOutcome(i, case.label, False, f"{where}: {problem}.{how}", hidden))
     forbidden_calls = tuple(watcher.seen)
     passed_n = sum(o.passed for o in outcomes)
     if forbidden_calls:
@@ -532,6 +534,21 @@ class Exercise:
                               reproduce=f'ch{self.chapter:02d}.cases("{self.name}")[{{i}}]',
                               time_limit=self.time_limit if time_limit is None else time_limit,
                               chapter=self.chapter)
+
+    def grade(self, student) -> float:
+        """Points earned with the hidden cases, for an autograded cell (nbgrader's partial credit).
+
+        Prints the verdict; whatever the student's code writes to stderr (warnings)
+        is dropped, because nbgrader scores a cell with stderr output as 0.
+        """
+        import contextlib
+        import io
+        import warnings
+        with contextlib.redirect_stderr(io.StringIO()), warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            result = self.check(student, hidden=True)
+        print(result)
+        return result.points
 
     def checker(self) -> Callable:
         """A module-level ``check_<name>(student, *, hidden=False)`` function with the summary as docstring."""
