@@ -6,7 +6,9 @@ runs through its pure-Python / scipy path.  The modules with a compiled kernel a
 """
 from __future__ import annotations
 
-__all__ = ["numba_available"]
+__all__ = ["numba_available", "compiled"]
+
+_COMPILED: dict = {}
 
 
 def numba_available() -> bool:
@@ -22,3 +24,17 @@ def numba_available() -> bool:
     except ImportError:
         return False
     return True
+
+
+def compiled(func):
+    """``func`` compiled by ``numba.njit(cache=True, nogil=True)``, once per process (memoised).
+
+    For kernels written as plain Python (so that they also run, interpreted, without numba):
+    the module keeps the Python function and asks for its compiled twin only when numba is
+    there.  ``cache=True`` stores the machine code on disk (``python -m geomlab.warmup``), so a
+    new process loads it instead of compiling.  Raises ImportError without numba.
+    """
+    if func not in _COMPILED:
+        import numba
+        _COMPILED[func] = numba.njit(cache=True, nogil=True)(func)
+    return _COMPILED[func]

@@ -1,7 +1,7 @@
 """Compile the numba kernels once, into numba's on-disk cache (run by ``course.py`` after installing).
 
-The compiled kernels (graph searches, exact geodesics, intrinsic Delaunay flips, the discrete
-geodesic graph) are built with ``numba.njit(cache=True)``: the first call on a machine compiles
+The compiled kernels (graph searches, fast marching, exact geodesics, intrinsic Delaunay flips,
+the discrete geodesic graph) are built with ``numba.njit(cache=True)``: the first call on a machine compiles
 them (about half a minute in all on 2 cores) and every later process loads them from the cache in
 about a second.  Running this once at set-up time keeps that half minute out of the first
 notebook that needs a kernel, so that every notebook stays within its 30 s budget.
@@ -34,12 +34,15 @@ def warm_up(log=print) -> list[str]:
     from . import meshgen
     from .geodesics import ExactGeodesics, dijkstra, slf_lll
     from .geodesics.dgg import DiscreteGeodesicGraph
+    from .geodesics.fast_marching import FastMarching
     from .intrinsic import intrinsic_delaunay
 
     V, F = meshgen.icosphere(1)
+    Vd, Fd = meshgen.disk(4, 12)                    # obtuse angles: the unfolding kernel runs too
     steps = {
         "dijkstra": lambda: dijkstra(V, F, 0, method="compiled"),
         "slf_lll": lambda: slf_lll(V, F, 0, method="compiled"),
+        "fast marching": lambda: FastMarching(Vd, Fd, method="compiled").distance(0),
         "exact geodesics": lambda: ExactGeodesics(V, F, method="compiled").propagate([0]),
         "intrinsic Delaunay": lambda: intrinsic_delaunay(V, F, method="compiled"),
         "discrete geodesic graph": lambda: DiscreteGeodesicGraph(V, F, eps=0.1, method="compiled"),

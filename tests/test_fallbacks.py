@@ -93,3 +93,21 @@ def test_graph_search_at_the_compiled_size(search):
     d = fn(M, src, method="auto")
     ref = csgraph.dijkstra(M, directed=True, indices=src).min(axis=0)
     np.testing.assert_allclose(d, ref, rtol=1e-12, atol=1e-12)
+
+
+def test_fast_marching_kernel_on_a_sphere():
+    """Fast marching runs its compiled kernels when numba is there (at every size) and the
+    interpreted ones without it; both against great circles on a 20k-face sphere."""
+    from geomlab.geodesics.fast_marching import FastMarching
+    V, F = meshgen.icosphere(5)
+    V = V / np.linalg.norm(V, axis=1, keepdims=True)
+    fm = FastMarching(V, F)
+    assert fm.method == ("python" if HIDDEN else "compiled")
+    assert FastMarching(*meshgen.icosphere(1)).method == fm.method          # the size does not matter
+    d = fm.distance([0])
+    exact = np.arccos(np.clip(V @ V[0], -1.0, 1.0))
+    assert d[0] == 0.0
+    assert np.abs(d - exact).max() < 0.02 * np.pi
+    if HIDDEN:
+        with pytest.raises(ValueError, match="numba"):
+            FastMarching(V, F, method="compiled")

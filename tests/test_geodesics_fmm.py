@@ -143,3 +143,48 @@ def test_point_source_error_is_h_log_one_over_h():
         ex = np.arccos(np.clip(V @ V[0], -1, 1))
         ratios.append(np.abs(fast_marching(V, F, 0) - ex).max() / (h * np.log(1 / h)))
     assert 0.1 < min(ratios) and max(ratios) < 0.25 and max(ratios) / min(ratios) < 1.2, ratios
+
+
+def _fmm_meshes():
+    from geomlab import data
+    out = [("scan", *data.load("scan")), ("torus", *data.load("torus")), ("genus2", *data.load("genus2")),
+           ("nonmanifold edge", *defect_nonmanifold_edge()), ("disk", *disk(16, 48))]
+    V, F = icosphere(2)
+    out.append(("two spheres", np.concatenate([V, V + [3, 0, 0]]), np.concatenate([F, F + len(V)])))
+    out.append(("sheared grid", *_sheared_grid(25, 1.2)))
+    return out
+
+
+@pytest.mark.parametrize("name,V,F", _fmm_meshes(), ids=lambda x: x if isinstance(x, str) else "")
+def test_compiled_and_python_give_identical_distances(name, V, F):
+    """The numba kernels run the same scalar operations in the same order (the same heap
+    order, ties broken by vertex): the unfolded triangles and the distances are bit-identical."""
+    pytest.importorskip("numba")
+    py, cp = FastMarching(V, F, method="python"), FastMarching(V, F, method="compiled")
+    assert (py.method, cp.method) == ("python", "compiled")
+    assert py.n_virtual == cp.n_virtual
+    for x, y in [(py._ra, cp._ra), (py._rb, cp._rb), (py._la, cp._la), (py._lb, cp._lb)] + list(zip(py._q, cp._q)):
+        assert np.array_equal(x, y)
+    sources = [0, MeshPoint(len(F) // 2, (0.2, 0.3, 0.5)), [0, int(F[-1, 1])]]
+    for s in sources:
+        a, b = py.distance(s), cp.distance(s)
+        assert np.array_equal(a, b), (name, s, np.nanmax(np.abs(a - b)))
+        assert np.isfinite(a).any() and not np.isnan(a).any()
+    init = np.where(np.arange(len(V)) % 7 == 0, 0.5, np.inf)
+    assert np.array_equal(py.distance(initial=init), cp.distance(initial=init))
+    u = FastMarching(V, F, unfold=False, method="compiled").distance(0)
+    assert np.array_equal(u, FastMarching(V, F, unfold=False, method="python").distance(0))
+
+
+def test_method_choice(monkeypatch):
+    import importlib
+    fm = importlib.import_module("geomlab.geodesics.fast_marching")
+    V, F = icosphere(1)
+    with pytest.raises(ValueError, match="method"):
+        FastMarching(V, F, method="fast")
+    with pytest.raises(ValueError, match="max_unfold"):
+        FastMarching(V, F, max_unfold=-1)
+    monkeypatch.setattr(fm, "_numba_available", lambda: False)
+    assert FastMarching(V, F).method == "python"
+    with pytest.raises(ValueError, match="numba"):
+        FastMarching(V, F, method="compiled")

@@ -20,7 +20,7 @@ import math
 
 import numpy as np
 
-from .._validate import as_field, as_points
+from .._validate import as_choice, as_field, as_nonnegative_int, as_points
 from ._support import prepare_mesh
 
 __all__ = ["fast_marching", "FastMarching", "fmm_update"]
@@ -101,23 +101,164 @@ def _update(q11, q12, q22, la, lb, TA, TB):
     return np.where(ok, np.minimum(T, fallback), fallback)
 
 
-def _update_scalar(q11, q12, q22, la, lb, TA, TB, sqrt):
-    """Scalar version of :func:`_update` for the marching loop."""
-    fb = min(TA + la, TB + lb)
-    alpha = q11 + 2 * q12 + q22
-    if alpha <= 0:
-        return fb
-    beta = -2 * ((q11 + q12) * TA + (q12 + q22) * TB)
-    gamma = q11 * TA * TA + 2 * q12 * TA * TB + q22 * TB * TB - 1
-    disc = beta * beta - 4 * alpha * gamma
-    if disc < 0:
-        return fb
-    T = (-beta + sqrt(disc)) / (2 * alpha)
-    if T < TA or T < TB:
-        return fb
-    if q11 * (TA - T) + q12 * (TB - T) > 0 or q12 * (TA - T) + q22 * (TB - T) > 0:
-        return fb
-    return T if T < fb else fb
+def _march(T, known, ptr, by_v, rc, ra, rb, la, lb, q11, q12, q22):
+    r"""The fast marching sweep, in place on ``T`` (distances, ``inf`` = unknown) and ``known``.
+
+    Plain Python that runs as it is on lists (``method="python"``, the version to read and step
+    through) and, compiled by numba, on arrays (``method="compiled"``): the same operations in
+    the same order, with the same heap (:mod:`heapq`, ordered by ``(T, vertex)``), so both give
+    bit-identical distances.
+
+    Record ``k`` is an update triangle ``(C, A, B) = (rc[k], ra[k], rb[k])`` with edge lengths
+    ``la[k] = |CA|``, ``lb[k] = |CB|`` and ``Q = (P P^T)^{-1} = [[q11, q12], [q12, q22]]``
+    (see :func:`fmm_update`); ``by_v[ptr[v]:ptr[v + 1]]`` are the records with ``v`` as ``A``
+    or ``B``.  When a vertex is accepted, each of its records updates ``C``: by the plane wave
+    if both ``A`` and ``B`` are known (the larger root of the quadratic, if it is upwind, i.e.
+    inside the angle ``ACB``, else the edge fallback), else along the edge from the accepted vertex.
+    """
+    heap = [(T[v], v) for v in range(len(T)) if T[v] < math.inf]
+    heapq.heapify(heap)
+    while len(heap) > 0:
+        tv, v = heapq.heappop(heap)
+        if known[v] or tv > T[v]:
+            continue                                  # accepted already, or a stale entry
+        known[v] = True
+        for k in by_v[ptr[v]:ptr[v + 1]]:
+            c = rc[k]
+            if known[c]:
+                continue
+            i, j = ra[k], rb[k]
+            if known[i] and known[j]:
+                TA, TB = T[i], T[j]
+                fallback = min(TA + la[k], TB + lb[k])
+                new = fallback
+                a11, a12, a22 = q11[k], q12[k], q22[k]
+                alpha = a11 + 2 * a12 + a22
+                if not alpha <= 0:
+                    beta = -2 * ((a11 + a12) * TA + (a12 + a22) * TB)
+                    gamma = a11 * TA * TA + 2 * a12 * TA * TB + a22 * TB * TB - 1
+                    disc = beta * beta - 4 * alpha * gamma
+                    if not disc < 0:
+                        t = (-beta + math.sqrt(disc)) / (2 * alpha)
+                        upwind = not (a11 * (TA - t) + a12 * (TB - t) > 0 or a12 * (TA - t) + a22 * (TB - t) > 0)
+                        if not (t < TA or t < TB) and upwind and t < fallback:
+                            new = t
+            elif i == v:
+                new = tv + la[k]
+            else:
+                new = tv + lb[k]
+            if new < T[c]:
+                T[c] = new
+                heapq.heappush(heap, (new, c))
+
+
+def _unfold(V, F, FE, EF, count, face, cc, ca, cb, max_unfold, r_out, P_out, ids, px, py):
+    r"""Split the obtuse angles ``A C B`` of corners ``(face[k], cc[k], ca[k], cb[k])`` by unfolding (§15.4.2).
+
+    For corner ``k`` the neighbouring triangles are unfolded into the plane of ``(C, A, B)``,
+    across the edge opposite ``C`` and on across the edge that the acute section of the angle
+    (the directions at most 90 degrees from both ``CA`` and ``CB``) crosses, until a vertex ``r``
+    lands inside that section (at most ``max_unfold`` triangles).  Then ``r_out[k] = r`` and
+    ``P_out[k]`` holds the unfolded vectors ``C->A``, ``C->r``, ``C->B`` in 3D (9 numbers): the
+    updates use the triangles ``(C, A, r)`` and ``(C, r, B)``.  ``r_out[k] = -1`` when there is
+    no such vertex: a degenerate triangle, a boundary or non-manifold edge, a strip that wraps
+    around, or a zero-length edge on the way.
+
+    ``ids``, ``px``, ``py`` (``max_unfold + 2`` entries) are scratch space: the vertices placed
+    so far and their plane coordinates.  Like :func:`_march`, plain Python on lists or compiled
+    by numba on arrays, with the same results (scalar arithmetic only).
+    """
+    for k in range(len(cc)):
+        r_out[k] = -1
+        f, c, a, b = face[k], cc[k], ca[k], cb[k]
+        cx, cy, cz = V[c][0], V[c][1], V[c][2]
+        ex, ey, ez = V[a][0] - cx, V[a][1] - cy, V[a][2] - cz          # C -> A
+        wx, wy, wz = V[b][0] - cx, V[b][1] - cy, V[b][2] - cz          # C -> B
+        nx, ny, nz = ey * wz - ez * wy, ez * wx - ex * wz, ex * wy - ey * wx
+        ln = math.sqrt(ex * ex + ey * ey + ez * ez)
+        lz = math.sqrt(nx * nx + ny * ny + nz * nz)
+        if ln == 0 or lz == 0:
+            continue                          # a degenerate face has no plane to unfold in
+        # the plane of the face: x along CA, y = n x x; C at the origin
+        xx, xy, xz = ex / ln, ey / ln, ez / ln
+        nx, ny, nz = nx / lz, ny / lz, nz / lz
+        yx, yy, yz = ny * xz - nz * xy, nz * xx - nx * xz, nx * xy - ny * xx
+        ids[0], px[0], py[0] = a, ex * xx + ey * xy + ez * xz, 0.0
+        ids[1], px[1], py[1] = b, wx * xx + wy * xy + wz * xz, wx * yx + wy * yy + wz * yz
+        la = math.sqrt(px[0] * px[0] + py[0] * py[0])
+        lb = math.sqrt(px[1] * px[1] + py[1] * py[1])
+        uax, uay, ubx, uby = px[0] / la, py[0] / la, px[1] / lb, py[1] / lb
+        nv, ip, iq, g = 2, 0, 1, f            # the edge (ids[ip], ids[iq]) of face g is crossed next
+        for _ in range(max_unfold):
+            p, q = ids[ip], ids[iq]
+            j = 0
+            while F[g][j] == p or F[g][j] == q:
+                j += 1
+            e = FE[g][j]                      # the edge (p, q): opposite g's third corner
+            if count[e] > 2:
+                break                         # no unique face across a non-manifold edge
+            h = EF[e][0] if EF[e][0] != g else EF[e][1]
+            if h < 0:
+                break                         # a boundary edge
+            j = 0
+            while F[h][j] == p or F[h][j] == q:
+                j += 1
+            r = F[h][j]
+            seen = r == c
+            for i in range(nv):
+                seen = seen or ids[i] == r
+            if seen:
+                break                         # the strip wrapped around: no valid unfolding
+            # place r: |R - P_p| = |r - p|, |R - P_q| = |r - q|, on the far side of (p, q) from C
+            dx, dy = px[iq] - px[ip], py[iq] - py[ip]
+            L = math.sqrt(dx * dx + dy * dy)
+            if L == 0:
+                break                         # a zero-length edge (coincident vertices)
+            ux, uy = dx / L, dy / L
+            vx, vy = -uy, ux
+            if vx * -px[ip] + vy * -py[ip] > 0:
+                vx, vy = -vx, -vy             # away from C
+            sx, sy, sz = V[r][0] - V[p][0], V[r][1] - V[p][1], V[r][2] - V[p][2]
+            rp2 = sx * sx + sy * sy + sz * sz
+            sx, sy, sz = V[r][0] - V[q][0], V[r][1] - V[q][1], V[r][2] - V[q][2]
+            rq2 = sx * sx + sy * sy + sz * sz
+            s = (rp2 - rq2 + L * L) / (2 * L)
+            t2 = rp2 - s * s
+            t = math.sqrt(t2) if t2 > 0 else 0.0
+            Rx, Ry = px[ip] + s * ux + t * vx, py[ip] + s * uy + t * vy
+            ids[nv], px[nv], py[nv] = r, Rx, Ry
+            ir = nv
+            nv += 1
+            lr = math.sqrt(Rx * Rx + Ry * Ry)
+            if lr == 0:
+                break                         # r unfolds onto C: no direction
+            da, db = Rx * uax + Ry * uay, Rx * ubx + Ry * uby      # lr * cos of the angles to CA, CB
+            if da >= 0 and db >= 0:           # r is inside the acute section: back to 3D
+                r_out[k] = r
+                P = P_out[k]
+                P[0], P[1], P[2] = px[0] * xx + py[0] * yx, px[0] * xy + py[0] * yy, px[0] * xz + py[0] * yz
+                P[3], P[4], P[5] = Rx * xx + Ry * yx, Rx * xy + Ry * yy, Rx * xz + Ry * yz
+                P[6], P[7], P[8] = px[1] * xx + py[1] * yx, px[1] * xy + py[1] * yy, px[1] * xz + py[1] * yz
+                break
+            if da < 0:                        # r is more than 90 deg from A: the section crosses (p, r)
+                iq, g = ir, h
+            else:                             # r is more than 90 deg from B: the section crosses (r, q)
+                ip, g = ir, h
+
+
+# bound at module level so that a test can monkeypatch this module's view of it
+from ..accel import compiled as _compiled, numba_available as _numba_available  # noqa: E402
+
+
+def _pick_method(method):
+    """Resolve ``method``: 'auto' -> 'compiled' when numba is installed (at every size), else 'python'."""
+    as_choice(method, ("auto", "python", "compiled"), name="method")
+    if method == "compiled" and not _numba_available():
+        raise ValueError("method: 'compiled' needs numba (not installed: pip install numba, or the accel "
+                         "extra); expected 'python' or 'auto'")
+    if method == "auto":
+        return "compiled" if _numba_available() else "python"
+    return method
 
 
 class FastMarching:
@@ -135,11 +276,19 @@ class FastMarching:
     max_unfold : int
         Unfolding steps per obtuse angle before giving up (then the obtuse
         triangle is used as it is).
+    method : {"auto", "python", "compiled"}, keyword-only
+        ``"python"``: the unfolding and the sweep run as plain Python
+        (:func:`_unfold`, :func:`_march`: the version to read).  ``"compiled"``: the
+        same two functions compiled by numba (cached on disk; ``python -m geomlab.warmup``
+        compiles them once per machine), bit-identical distances.  ``"auto"`` (default):
+        compiled whenever numba is installed, at every mesh size.
 
     Attributes
     ----------
     n_virtual : int
         Number of obtuse corners split by a virtual (unfolded) vertex.
+    method : str
+        ``"python"`` or ``"compiled"``, as resolved.
 
     Notes
     -----
@@ -161,10 +310,12 @@ class FastMarching:
     True
     """
 
-    def __init__(self, V, F, *, unfold: bool = True, max_unfold: int = 12):
+    def __init__(self, V, F, *, unfold: bool = True, max_unfold: int = 12, method: str = "auto"):
         V, F, topo = prepare_mesh(V, F, edge_manifold=False)
+        max_unfold = as_nonnegative_int(max_unfold, name="max_unfold", maximum=10_000)
+        self.method = _pick_method(method)
         self.V, self.F, self._topo = V, F, topo
-        n, m = V.shape[0], F.shape[0]
+        n = V.shape[0]
         self.n = n
         C = F.ravel()
         A = np.roll(F, -1, axis=1).ravel()
@@ -172,108 +323,57 @@ class FastMarching:
         a, b = V[A] - V[C], V[B] - V[C]
         ab = (a * b).sum(1)
         obtuse = ab < -1e-14 * np.sqrt((a * a).sum(1) * (b * b).sum(1))
-        recs = [(C[~obtuse], A[~obtuse], B[~obtuse], a[~obtuse], b[~obtuse])]
-        self.n_virtual = 0
-        if unfold and obtuse.any():
-            extra = [self._split(int(c // 3), int(C[c]), int(A[c]), int(B[c]), max_unfold)
-                     for c in np.flatnonzero(obtuse)]
-            rc, ra, rb, va, vb = [], [], [], [], []
-            for (cc, aa, bb), ex in zip(zip(C[obtuse], A[obtuse], B[obtuse]), extra):
-                if ex is None:
-                    ex = [(int(aa), int(bb), V[aa] - V[cc], V[bb] - V[cc])]
-                else:
-                    self.n_virtual += 1
-                for (i, j, pa, pb) in ex:
-                    rc.append(cc); ra.append(i); rb.append(j); va.append(pa); vb.append(pb)
-            recs.append((np.array(rc, dtype=np.int64), np.array(ra, dtype=np.int64),
-                         np.array(rb, dtype=np.int64), np.array(va).reshape(-1, 3), np.array(vb).reshape(-1, 3)))
-        elif obtuse.any():
-            recs.append((C[obtuse], A[obtuse], B[obtuse], a[obtuse], b[obtuse]))
-        self._rc = np.concatenate([r[0] for r in recs])
-        self._ra = np.concatenate([r[1] for r in recs])
-        self._rb = np.concatenate([r[2] for r in recs])
-        pa = np.concatenate([r[3] for r in recs])
-        pb = np.concatenate([r[4] for r in recs])
+        obt = np.flatnonzero(obtuse)
+        r = np.full(obt.size, -1, dtype=np.int64)
+        P9 = np.zeros((obt.size, 9))
+        if unfold and obt.size:
+            r, P9 = self._unfold(obt // 3, C[obt], A[obt], B[obt], max_unfold)
+        split = r >= 0
+        self.n_virtual = int(split.sum())
+        # records: the acute corners, then each obtuse corner as (C, A, r), (C, r, B) when split, else as it is
+        cnt = np.where(split, 2, 1)
+        first = np.cumsum(cnt) - cnt
+        i1 = first[split]
+        i2 = i1 + 1
+        rc, ra, rb = np.repeat(C[obt], cnt), np.repeat(A[obt], cnt), np.repeat(B[obt], cnt)
+        va, vb = np.repeat(a[obt], cnt, axis=0), np.repeat(b[obt], cnt, axis=0)
+        rb[i1], ra[i2] = r[split], r[split]
+        va[i1], vb[i1], va[i2], vb[i2] = P9[split, 0:3], P9[split, 3:6], P9[split, 3:6], P9[split, 6:9]
+        keep = ~obtuse
+        self._rc = np.concatenate([C[keep], rc])
+        self._ra = np.concatenate([A[keep], ra])
+        self._rb = np.concatenate([B[keep], rb])
+        pa, pb = np.concatenate([a[keep], va]), np.concatenate([b[keep], vb])
         aa, abd, bb = (pa * pa).sum(1), (pa * pb).sum(1), (pb * pb).sum(1)
         det = aa * bb - abd * abd
         det = np.where(det > 0, det, np.inf)          # degenerate triangles: only edge updates
-        self._q = (bb / det, -abd / det, aa / det)
+        self._q = tuple(np.nan_to_num(q, nan=0.0, posinf=0.0, neginf=0.0)
+                        for q in (bb / det, -abd / det, aa / det))
         self._la, self._lb = np.sqrt(aa), np.sqrt(bb)
         # records touching each vertex as A or B (CSR)
         nr = len(self._rc)
         key = np.concatenate([self._ra, self._rb])
-        rid = np.concatenate([np.arange(nr), np.arange(nr)])
-        order = np.argsort(key, kind="stable")
-        self._by_v = rid[order]
+        self._by_v = np.concatenate([np.arange(nr), np.arange(nr)])[np.argsort(key, kind="stable")]
         self._ptr = np.concatenate([[0], np.cumsum(np.bincount(key, minlength=n))])
-        # plain lists for the scalar inner loop
-        self._ptr_l, self._by_v_l = self._ptr.tolist(), self._by_v.tolist()
-        self._rc_l, self._ra_l, self._rb_l = self._rc.tolist(), self._ra.tolist(), self._rb.tolist()
-        self._la_l, self._lb_l = self._la.tolist(), self._lb.tolist()
-        self._q_l = tuple(np.nan_to_num(q, nan=0.0, posinf=0.0, neginf=0.0).tolist() for q in self._q)
+        self._lists = None
 
-    def _split(self, f, c, a, b, max_unfold):
-        """Unfold across the edges opposite C until a vertex lies in the acute section of angle ACB."""
-        V, topo = self.V, self._topo
-        C3 = V[c]
-        e1 = V[a] - C3
-        nrm = np.cross(e1, V[b] - C3)
-        ln, lz = np.linalg.norm(e1), np.linalg.norm(nrm)
-        if ln == 0 or lz == 0:
-            return None              # a degenerate face has no plane to unfold in: edge updates only
-        x = e1 / ln
-        y = np.cross(nrm / lz, x)
-        P = {a: np.array([e1 @ x, 0.0]), b: np.array([(V[b] - C3) @ x, (V[b] - C3) @ y])}
-        ua, ub = P[a] / np.linalg.norm(P[a]), P[b] / np.linalg.norm(P[b])
-        # the section: directions d with d.ua >= 0 and d.ub >= 0 (both halves acute)
-        p, q, g = a, b, f
-        for _ in range(max_unfold):
-            e = self._edge(p, q)
-            if e < 0 or topo.count[e] > 2:
-                return None          # no unique face across a non-manifold edge: keep the edge updates
-            h = topo.EF[e, 0] if topo.EF[e, 0] != g else topo.EF[e, 1]
-            if h < 0:
-                return None
-            r = int(next(v for v in self.F[h] if v != p and v != q))
-            if r == c or r in P:
-                return None          # the strip wrapped around: no valid unfolding, keep the edge updates
-            # place r: |R - P_p| = |r - p|, |R - P_q| = |r - q|, on the far side from C
-            Pp, Pq = P[p], P[q]
-            dpq = Pq - Pp
-            L = np.linalg.norm(dpq)
-            if L == 0:
-                return None          # a zero-length edge (coincident vertices): keep the edge updates
-            u = dpq / L
-            w = np.array([-u[1], u[0]])
-            if w @ (-Pp) > 0:
-                w = -w                                   # away from C (C is at the origin)
-            rp, rq = np.linalg.norm(V[r] - V[p]), np.linalg.norm(V[r] - V[q])
-            s = (rp * rp - rq * rq + L * L) / (2 * L)
-            t = np.sqrt(max(rp * rp - s * s, 0.0))
-            R = Pp + s * u + t * w
-            P[r] = R
-            lr = np.linalg.norm(R)
-            if lr == 0:
-                return None          # r unfolds onto C (coincident with it): no direction
-            d = R / lr
-            if d @ ua >= 0 and d @ ub >= 0:
-                R3 = R[0] * x + R[1] * y
-                return [(a, r, P[a][0] * x + P[a][1] * y, R3), (r, b, R3, P[b][0] * x + P[b][1] * y)]
-            # continue across the edge of (p, q, r) that the section crosses
-            if d @ ua < 0:        # r is more than 90 deg from A (on B's side) -> the section crosses (p, r)
-                q, g = r, h
-            else:                 # r is more than 90 deg from B (on A's side) -> the section crosses (r, q)
-                p, g = r, h
-        return None
+    def _unfold(self, face, cc, ca, cb, max_unfold):
+        """:func:`_unfold` over the obtuse corners: ``r (k,)`` (-1: not split), ``P (k, 9)``."""
+        topo, k = self._topo, len(cc)
+        if self.method == "compiled":
+            r, P = np.empty(k, dtype=np.int64), np.zeros((k, 9))
+            s = max_unfold + 2
+            _compiled(_unfold)(self.V, self.F, topo.FE, topo.EF, topo.count, face, cc, ca, cb, max_unfold, r, P,
+                               np.empty(s, dtype=np.int64), np.empty(s), np.empty(s))
+            return r, P
+        r, P = [-1] * k, [[0.0] * 9 for _ in range(k)]
+        s = max_unfold + 2
+        _unfold(self.V.tolist(), self.F.tolist(), topo.FE.tolist(), topo.EF.tolist(), topo.count.tolist(),
+                face.tolist(), cc.tolist(), ca.tolist(), cb.tolist(), max_unfold, r, P, [0] * s, [0.0] * s, [0.0] * s)
+        return np.array(r, dtype=np.int64), np.array(P, dtype=np.float64).reshape(k, 9)
 
-    def _edge(self, i, j):
-        topo = self._topo
-        lo, hi = (i, j) if i < j else (j, i)
-        E = topo.E
-        k = np.searchsorted(E[:, 0], lo)
-        kk = k + np.searchsorted(E[k:, 0], lo, side="right")
-        idx = k + np.flatnonzero(E[k:kk, 1] == hi)
-        return int(idx[0]) if idx.size else -1
+    def _records(self):
+        return (self._ptr, self._by_v, self._rc, self._ra, self._rb, self._la, self._lb) + self._q
 
     def distance(self, sources=None, *, initial=None) -> np.ndarray:
         """Distance from ``sources`` (vertex indices and/or MeshPoints) at every vertex, shape (n,).
@@ -305,38 +405,19 @@ class FastMarching:
             else:
                 vs = self.F[f]
                 T[vs] = np.minimum(T[vs], np.linalg.norm(self.V[vs] - p, axis=1))
+        if not np.isfinite(T).any():
+            return T
+        if self.method == "compiled":
+            _compiled(_march)(T, np.zeros(n, dtype=np.bool_), *self._records())
+            return T
+        if self._lists is None:                      # plain lists for the interpreted sweep
+            self._lists = [x.tolist() for x in self._records()]
         Tl = T.tolist()
-        known = [False] * n
-        heap = [(Tl[v], int(v)) for v in np.flatnonzero(np.isfinite(T))]
-        heapq.heapify(heap)
-        ptr, by_v = self._ptr_l, self._by_v_l
-        rc, ra, rb, la, lb = self._rc_l, self._ra_l, self._rb_l, self._la_l, self._lb_l
-        q11, q12, q22 = self._q_l
-        sqrt = math.sqrt
-        while heap:
-            tv, v = heapq.heappop(heap)
-            if known[v] or tv > Tl[v]:
-                continue
-            known[v] = True
-            for k in by_v[ptr[v]:ptr[v + 1]]:
-                c = rc[k]
-                if known[c]:
-                    continue
-                i, j = ra[k], rb[k]
-                if known[i] and known[j]:
-                    new = _update_scalar(q11[k], q12[k], q22[k], la[k], lb[k], Tl[i], Tl[j], sqrt)
-                elif i == v:
-                    new = tv + la[k]
-                else:
-                    new = tv + lb[k]
-                if new < Tl[c]:
-                    Tl[c] = new
-                    heapq.heappush(heap, (new, c))
-        T = np.array(Tl)
-        return T
+        _march(Tl, [False] * n, *self._lists)
+        return np.array(Tl)
 
 
-def fast_marching(V, F, sources, *, unfold: bool = True) -> np.ndarray:
+def fast_marching(V, F, sources, *, unfold: bool = True, method: str = "auto") -> np.ndarray:
     r"""Geodesic distance by the fast marching method on a triangle mesh (§15.4.2).
 
     Parameters
@@ -346,6 +427,8 @@ def fast_marching(V, F, sources, *, unfold: bool = True) -> np.ndarray:
     sources : int, MeshPoint or sequence of them
     unfold : bool
         Handle obtuse triangles by unfolding (Kimmel & Sethian); default True.
+    method : {"auto", "python", "compiled"}
+        See :class:`FastMarching` (the same distances either way).
 
     Returns
     -------
@@ -370,4 +453,4 @@ def fast_marching(V, F, sources, *, unfold: bool = True) -> np.ndarray:
     >>> bool(np.abs(T - np.linalg.norm(V, axis=1)).max() < 0.02)     # distance from the centre
     True
     """
-    return FastMarching(V, F, unfold=unfold).distance(sources)
+    return FastMarching(V, F, unfold=unfold, method=method).distance(sources)
