@@ -40,7 +40,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from ._validate import as_nonnegative_int, as_points, as_positive, check_mesh
-from .ddg import vertex_normals
+from ._triangle_geometry import vertex_normals
 from .surfaces import principal_from_forms
 
 __all__ = ["neighborhoods", "local_frames", "quadric_fit", "normal_curvature_fit"]

@@ -38,7 +38,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import _triangle_geometry as tg
+from ._triangle_geometry import COT_CLAMP
 from ._validate import as_choice, check_mesh
+from .curvature import normal_curvature_fit, quadric_fit
+from .laplacian import cotan_laplacian
 
 __all__ = [
     "COT_CLAMP",
@@ -57,10 +61,6 @@ __all__ = [
     "principal_curvatures",
     "dual_cell_segments",
 ]
-
-#: Largest absolute cotangent returned by :func:`cotangents` (angle ~1e-6 rad).
-COT_CLAMP = 1e6
-
 
 def _edge_vectors(V, F):
     """Edge vectors opposite each corner: ``E[:, i] = V[F[:, i+2]] - V[F[:, i+1]]``."""
@@ -88,11 +88,7 @@ def face_areas(V, F) -> np.ndarray:
     array([0.5])
     """
     V, F = check_mesh(V, F)
-    return 0.5 * np.linalg.norm(_face_cross(V, F), axis=1)
-
-
-def _face_cross(V, F):
-    return np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
+    return 0.5 * np.linalg.norm(tg.face_normals(V, F, unit=False), axis=1)
 
 
 def face_normals(V, F, *, unit: bool = True) -> np.ndarray:
@@ -118,11 +114,7 @@ def face_normals(V, F, *, unit: bool = True) -> np.ndarray:
     array([[0., 0., 1.]])
     """
     V, F = check_mesh(V, F)
-    C = _face_cross(V, F)
-    if not unit:
-        return C
-    nrm = np.linalg.norm(C, axis=1, keepdims=True)
-    return np.divide(C, nrm, out=np.zeros_like(C), where=nrm > 0)
+    return tg.face_normals(V, F, unit=unit)
 
 
 def corner_angles(V, F) -> np.ndarray:
@@ -168,61 +160,7 @@ def cotangents(V, F) -> np.ndarray:
     cotangent on its own would not).
     """
     V, F = check_mesh(V, F)
-    return np.ascontiguousarray(_face_geometry(V, F)[3].T)
-
-
-def _face_geometry(V, F):
-    """Face geometry in corner-major layout, computed once from the edge vectors.
-
-    Returns ``FT`` (3, m) (the transposed faces), ``sq`` (3, m) squared length
-    of the edge opposite each corner, ``dbl`` (m,) twice the face area,
-    ``cot`` (3, m) cotangent of each corner angle and ``dot`` (3, m) the dot
-    product of the two edges at the corner.  ``cot_i = (l_j^2 + l_k^2 - l_i^2) / (4A)``
-    (law of cosines over twice the area), clamped like :func:`geomlab.ddg.cotangents`.
-    The coordinate-major layout keeps every operation on contiguous length-m arrays.
-    """
-    FT = np.ascontiguousarray(F.T)
-    Q = np.take(np.ascontiguousarray(V.T), FT, axis=1)          # (3 coords, 3 corners, m)
-    E = np.empty_like(Q)                                        # E[:, i] = edge opposite corner i
-    np.subtract(Q[:, 2], Q[:, 1], out=E[:, 0])
-    np.subtract(Q[:, 0], Q[:, 2], out=E[:, 1])
-    np.subtract(Q[:, 1], Q[:, 0], out=E[:, 2])
-    sq = E[0] * E[0] + E[1] * E[1] + E[2] * E[2]               # (3, m)
-    a, b = E[:, 2], E[:, 1]
-    cx = a[1] * b[2] - a[2] * b[1]
-    cy = a[2] * b[0] - a[0] * b[2]
-    cz = a[0] * b[1] - a[1] * b[0]
-    dbl = np.sqrt(cx * cx + cy * cy + cz * cz)                  # |e2 x e1| = 2A
-    dot = 0.5 * (sq[0] + sq[1] + sq[2]) - sq                     # a.b at each corner
-    with np.errstate(divide="ignore", invalid="ignore"):
-        cot = np.where(dbl > 0, dot / np.where(dbl > 0, dbl, 1.0), 0.0)
-    # A face's three cotangents define its Dirichlet form (positive semi-definite);
-    # clamping them one by one could make it indefinite, so nearly degenerate faces are
-    # scaled by one common factor, and zero-area faces get weight 0.
-    peak = np.abs(cot).max(axis=0)
-    big = peak > COT_CLAMP
-    if big.any():
-        cot[:, big] *= COT_CLAMP / peak[big]
-    return FT, sq, dbl, cot, dot
-
-
-def _vertex_mass(FT, sq, dbl, cot, dot, n, kind):
-    """Dual-cell areas (n,) of the given kind from precomputed face geometry."""
-    area = 0.5 * dbl
-    if kind == "barycentric":
-        corner = np.broadcast_to(area / 3.0, (3, area.shape[0]))
-    else:
-        # corner i touches the edges opposite corners i+1 and i+2
-        c_sq = sq * cot
-        corner = (c_sq[[1, 2, 0]] + c_sq[[2, 0, 1]]) / 8.0
-        if kind == "mixed":
-            obtuse = dot < 0                              # angle > pi/2
-            any_obtuse = obtuse.any(axis=0)
-            if any_obtuse.any():
-                ob = obtuse[:, any_obtuse]
-                a = area[any_obtuse]
-                corner[:, any_obtuse] = np.where(ob, a / 2.0, a / 4.0)
-    return np.bincount(FT.ravel(), weights=np.ravel(corner), minlength=n)
+    return np.ascontiguousarray(tg.face_geometry(V, F)[3].T)
 
 
 def vertex_areas(V, F, *, kind: str = "mixed") -> np.ndarray:
@@ -260,7 +198,7 @@ def vertex_areas(V, F, *, kind: str = "mixed") -> np.ndarray:
     """
     V, F = check_mesh(V, F)
     as_choice(kind, ("barycentric", "voronoi", "mixed"), name="kind")
-    return _vertex_mass(*_face_geometry(V, F), V.shape[0], kind)
+    return tg.vertex_mass(*tg.face_geometry(V, F), V.shape[0], kind)
 
 
 def surface_area(V, F) -> float:
@@ -277,32 +215,6 @@ def surface_area(V, F) -> float:
 
 
 # ----------------------------------------------------------------------------- chapter 8 additions
-
-def _fast_corner_angles(V, F):
-    r"""Corner angles by Kahan's formula :math:`2\operatorname{atan2}(\|\hat a - \hat b\|, \|\hat a + \hat b\|)`.
-
-    Accurate for tiny and near-straight angles and about twice as fast as
-    :func:`corner_angles` (coordinate-major arrays); each face's angles sum to
-    pi even for degenerate faces (a zero-length edge splits pi as pi/2, pi/2, 0).
-    Returns (m, 3), ``theta[f, i]`` at vertex ``F[f, i]``.
-    """
-    Vt = np.ascontiguousarray(V.T)
-    X = [Vt[:, F[:, k]] for k in range(3)]                 # (3, m) corner positions
-    U = []
-    for k in range(3):                                     # unit edge vectors P[k+1] - P[k]
-        e = X[(k + 1) % 3] - X[k]
-        ln = np.sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2])
-        np.divide(e, ln, out=e, where=ln > 0)
-        U.append(e)
-    out = np.empty((F.shape[0], 3))
-    for k in range(3):                                     # corner k sees u_k and -u_{k-1}
-        s_ = U[k] + U[k - 1]
-        d_ = U[k] - U[k - 1]
-        out[:, k] = np.arctan2(np.sqrt(s_[0] * s_[0] + s_[1] * s_[1] + s_[2] * s_[2]),
-                               np.sqrt(d_[0] * d_[0] + d_[1] * d_[1] + d_[2] * d_[2]))
-    out *= 2.0
-    return out
-
 
 def _edge_keys(F, n):
     """Sorted undirected edge keys ``lo * n + hi`` of all 3m half-edges."""
@@ -427,25 +339,7 @@ def vertex_normals(V, F, *, weighting: str = "angle") -> np.ndarray:
     """
     V, F = check_mesh(V, F)
     as_choice(weighting, ("angle", "area", "uniform"), name="weighting")
-    n = V.shape[0]
-    Vt = np.ascontiguousarray(V.T)
-    X = [Vt[:, F[:, k]] for k in range(3)]                 # (3, m) corner positions
-    a, b = X[1] - X[0], X[2] - X[0]
-    C = np.stack([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
-    if weighting != "area":                                # unit face normals (0 for degenerate faces)
-        ln = np.sqrt(C[0] * C[0] + C[1] * C[1] + C[2] * C[2])
-        np.divide(C, ln, out=C, where=ln > 0)
-        C[:, ln == 0] = 0.0
-    if weighting == "angle":
-        theta = _fast_corner_angles(V, F)
-        idx = F.ravel()
-        S = np.stack([np.bincount(idx, weights=(theta * C[c][:, None]).ravel(), minlength=n)
-                      for c in range(3)], axis=1)
-    else:
-        S = np.stack([sum(np.bincount(F[:, k], weights=C[c], minlength=n) for k in range(3))
-                      for c in range(3)], axis=1)
-    nrm = np.sqrt(np.einsum("ij,ij->i", S, S))[:, None]
-    return np.divide(S, nrm, out=np.zeros_like(S), where=nrm > 1e-300)
+    return tg.vertex_normals(V, F, weighting=weighting)
 
 
 def _require_closed(F, n, *, name="F"):
@@ -599,7 +493,7 @@ def angle_defect(V, F) -> np.ndarray:
     V, F = check_mesh(V, F)
     n = V.shape[0]
     full = _flat_angle(F, n)
-    theta = _fast_corner_angles(V, F)
+    theta = tg.kahan_corner_angles(V, F)
     s = np.bincount(F.ravel(), weights=theta.ravel(), minlength=n)
     used = np.bincount(F.ravel(), minlength=n) > 0
     return np.where(used, full - s, 0.0)
@@ -703,8 +597,6 @@ def mean_curvature(V, F, *, area: str = "mixed") -> np.ndarray:
     >>> bool(abs(np.median(mean_curvature(V, F)) - 0.5) < 1e-2)
     True
     """
-    from .laplacian import cotan_laplacian   # lazy: laplacian imports ddg
-
     V, F = check_mesh(V, F)
     as_choice(area, ("mixed", "barycentric", "voronoi"), name="area")
     LwX = cotan_laplacian(V, F) @ V
@@ -754,20 +646,18 @@ def principal_curvatures(V, F, *, method: str = "quadric", **options):
     >>> bool(np.allclose(np.median(k1), 0.5, atol=0.02))
     True
     """
-    from . import curvature as _c
-
     V, F = check_mesh(V, F)
     as_choice(method, ("quadric", "normal_lsq", "hk"), name="method")
     if method == "quadric":
-        return _c.quadric_fit(V, F, **options)
+        return quadric_fit(V, F, **options)
     if method == "normal_lsq":
-        return _c.normal_curvature_fit(V, F, **options)
+        return normal_curvature_fit(V, F, **options)
     if options:
         raise ValueError(f"options: method 'hk' takes no options, got {sorted(options)}")
     H = mean_curvature(V, F)
     K = gaussian_curvature(V, F)
     root = np.sqrt(np.maximum(H * H - K, 0.0))
-    _, _, d1, d2 = _c.normal_curvature_fit(V, F)
+    _, _, d1, d2 = normal_curvature_fit(V, F)
     return H + root, H - root, d1, d2
 
 

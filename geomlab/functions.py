@@ -25,7 +25,8 @@ from scipy.sparse.csgraph import connected_components
 
 from ._validate import as_choice, as_field, as_indices, as_points, check_mesh
 from .meshpoint import as_mesh_points
-from .laplacian import _hat_gradients, laplacian_and_mass, uniform_laplacian
+from ._triangle_geometry import hat_gradients_and_areas, integrated_divergence
+from .laplacian import laplacian_and_mass, uniform_laplacian
 
 __all__ = [
     "barycentric_coordinates",
@@ -217,7 +218,7 @@ def hat_gradients(V, F) -> np.ndarray:
     [[-1.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]
     """
     V, F = check_mesh(V, F)
-    G, _ = _hat_gradients(V, F)
+    G, _ = hat_gradients_and_areas(V, F)
     return G
 
 
@@ -249,7 +250,7 @@ def face_gradient(V, F, u) -> np.ndarray:
     """
     V, F = check_mesh(V, F)
     u = as_field(u, V.shape[0], name="u")
-    G, _ = _hat_gradients(V, F)
+    G, _ = hat_gradients_and_areas(V, F)
     return np.einsum("fcx,fc->fx", G, u[F])
 
 
@@ -289,14 +290,8 @@ def vertex_divergence(V, F, X) -> np.ndarray:
     X = as_points(X, name="X", dim=3)
     if X.shape[0] != F.shape[0]:
         raise ValueError(f"X: expected one vector per face, shape ({F.shape[0]}, 3), got {X.shape}")
-    G, A = _hat_gradients(V, F)
-    return _divergence(G, A, F, X, V.shape[0])
-
-
-def _divergence(G, A, F, X, n):
-    """``vertex_divergence`` from precomputed hat gradients ``G`` (m, 3, 3) and areas ``A`` (m,)."""
-    w = -A[:, None] * np.einsum("fic,fc->fi", G, X)
-    return np.bincount(F.ravel(), weights=w.ravel(), minlength=n)
+    G, A = hat_gradients_and_areas(V, F)
+    return integrated_divergence(G, A, F, X, V.shape[0])
 
 
 def dirichlet_energy(V, F, u) -> float:
@@ -328,7 +323,7 @@ def dirichlet_energy(V, F, u) -> float:
     """
     V, F = check_mesh(V, F)
     u = as_field(u, V.shape[0], name="u")
-    G, A = _hat_gradients(V, F)
+    G, A = hat_gradients_and_areas(V, F)
     g = np.einsum("fcx,fc->fx", G, u[F])
     return float(0.5 * np.sum(A * np.einsum("fx,fx->f", g, g)))
 

@@ -48,7 +48,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from ._validate import as_choice, as_field, as_nonnegative_int, as_positive, check_mesh
-from .ddg import COT_CLAMP
+from ._triangle_geometry import COT_CLAMP
 
 __all__ = [
     "IntrinsicTriangulation",

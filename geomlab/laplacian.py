@@ -58,7 +58,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from ._validate import as_choice, as_faces, check_mesh
-from .ddg import COT_CLAMP, _face_geometry, _vertex_mass
+from ._triangle_geometry import face_geometry, hat_gradients_and_areas, vertex_mass
 from .intrinsic import intrinsic_delaunay_laplacian
 
 __all__ = [
@@ -157,7 +157,7 @@ def cotan_laplacian(V, F, *, intrinsic_delaunay: bool = False) -> sp.csr_matrix:
     if _flag(intrinsic_delaunay, "intrinsic_delaunay"):
         return intrinsic_delaunay_laplacian(V, F)[0]
     V, F = check_mesh(V, F)
-    FT, sq, dbl, cot, dot = _face_geometry(V, F)
+    FT, sq, dbl, cot, dot = face_geometry(V, F)
     return _symmetric_from_faces(FT, 0.5 * cot, V.shape[0])
 
 
@@ -261,8 +261,8 @@ def mass_matrix(V, F, *, kind: str = "mixed") -> sp.csr_matrix:
     """
     V, F = check_mesh(V, F)
     as_choice(kind, _KINDS, name="kind")
-    FT, sq, dbl, cot, dot = _face_geometry(V, F)
-    return _diag(_vertex_mass(FT, sq, dbl, cot, dot, V.shape[0], kind))
+    FT, sq, dbl, cot, dot = face_geometry(V, F)
+    return _diag(vertex_mass(FT, sq, dbl, cot, dot, V.shape[0], kind))
 
 
 def laplacian_and_mass(V, F, *, kind: str = "mixed",
@@ -303,9 +303,9 @@ def laplacian_and_mass(V, F, *, kind: str = "mixed",
     if _flag(intrinsic_delaunay, "intrinsic_delaunay"):
         return intrinsic_delaunay_laplacian(V, F, kind=kind)
     V, F = check_mesh(V, F)
-    FT, sq, dbl, cot, dot = _face_geometry(V, F)
+    FT, sq, dbl, cot, dot = face_geometry(V, F)
     n = V.shape[0]
-    return _symmetric_from_faces(FT, 0.5 * cot, n), _diag(_vertex_mass(FT, sq, dbl, cot, dot, n, kind))
+    return _symmetric_from_faces(FT, 0.5 * cot, n), _diag(vertex_mass(FT, sq, dbl, cot, dot, n, kind))
 
 
 def laplace_beltrami(V, F, *, kind: str = "mixed") -> sp.csr_matrix:
@@ -398,22 +398,6 @@ def mean_curvature_normal(V, F) -> np.ndarray:
 
 # ----------------------------------------------------------------------------- gradient / divergence
 
-def _hat_gradients(V, F):
-    """Per-face gradients of the three hat functions (m, 3, 3) and face areas (m,).
-
-    :math:`\nabla B_i = (N \times e_i) / (2A)` with ``e_i`` the edge opposite
-    corner i (counter-clockwise) and N the unit normal; zero on zero-area faces.
-    """
-    P = V[F]
-    E = np.roll(P, -2, axis=1) - np.roll(P, -1, axis=1)          # e_i = v_{i+2} - v_{i+1}
-    C = np.cross(P[:, 1] - P[:, 0], P[:, 2] - P[:, 0])          # 2A N
-    dbl = np.linalg.norm(C, axis=1)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        s = np.where(dbl > 0, 1.0 / (dbl * dbl), 0.0)         # 1 / (2A)^2 ; N/(2A) = C/(2A)^2
-    Ghat = np.cross(C[:, None, :], E) * s[:, None, None]
-    return Ghat, 0.5 * dbl
-
-
 def gradient(V, F) -> sp.csr_matrix:
     r"""Gradient operator of piecewise-linear functions, (3m, n) sparse (§9.4.4).
 
@@ -455,7 +439,7 @@ def gradient(V, F) -> sp.csr_matrix:
     [1.0, 0.0, 0.0]
     """
     V, F = check_mesh(V, F)
-    Ghat, _ = _hat_gradients(V, F)
+    Ghat, _ = hat_gradients_and_areas(V, F)
     m, n = F.shape[0], V.shape[0]
     rows = (np.arange(3)[:, None, None] * m + np.arange(m)[None, :, None]) + np.zeros((1, 1, 3), dtype=np.int64)
     cols = np.broadcast_to(F[None, :, :], (3, m, 3))

@@ -34,6 +34,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ._triangle_geometry import vertex_normals
 from ._validate import as_nonnegative_int, as_positive
 
 __all__ = [
@@ -222,14 +223,6 @@ def hemisphere(n_lon: int = 32, n_lat: int = 8, *, radius: float = 1.0):
     top = (n_lat - 1) * n_lon
     F.append(np.stack([np.full(n_lon, V.shape[0] - 1), top + j, top + (j + 1) % n_lon], 1))
     return _out(V, np.concatenate(F))
-
-
-def _vertex_normals(V, F):
-    N = np.zeros_like(V)
-    fn = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
-    for k in range(3):
-        np.add.at(N, F[:, k], fn)
-    return N / np.maximum(np.linalg.norm(N, axis=1, keepdims=True), 1e-300)
 
 
 def bumpy_sphere(subdivisions: int = 4, *, amplitude: float = 0.15, frequency: int = 3):
@@ -460,7 +453,7 @@ def genus2(resolution: int = 8, *, smooth_iterations: int = 5):
         avg = np.zeros_like(V)
         np.add.at(avg, E[:, 0], V[E[:, 1]])
         avg = avg / deg[:, None]
-        n = _vertex_normals(V, F)
+        n = vertex_normals(V, F, weighting="area")
         d = avg - V
         V = V + 0.5 * (d - np.einsum("ij,ij->i", d, n)[:, None] * n)
         for _ in range(3):

@@ -45,6 +45,7 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components, dijkstra
 
 from geomlab import meshgen
+from geomlab.ddg import vertex_normals
 from geomlab import mesh as gm
 
 __all__ = [
@@ -97,14 +98,6 @@ def sliver_ellipsoid(n_points: int = 1000, *, seed: int = 0, axes=(1.0, 1.0, 0.3
     inward = np.einsum("ij,ij->i", nrm, X[F].mean(axis=1)) < 0
     F[inward] = F[inward][:, ::-1]
     return X * np.asarray(axes, dtype=float), F
-
-
-def _vertex_normals(V, F):
-    N = np.zeros_like(V)
-    C = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
-    for k in range(3):
-        np.add.at(N, F[:, k], C)
-    return N / np.maximum(np.linalg.norm(N, axis=1, keepdims=True), 1e-300)
 
 
 def _edge_graph(V, F):
@@ -247,7 +240,7 @@ def pinch(V, F, *, vertex=None, size: float = 0.05):
         used = np.bincount(F.ravel(), minlength=n) > 0
         cand = np.flatnonzero(used & ~bnd)
         vertex = int(cand[np.argmax(V[cand, 2])])
-    N = _vertex_normals(V, F)[vertex]
+    N = vertex_normals(V, F, weighting="area")[vertex]
     t1 = np.cross(N, [1.0, 0.0, 0.0] if abs(N[0]) < 0.9 else [0.0, 1.0, 0.0])
     t1 /= np.linalg.norm(t1)
     t2 = np.cross(N, t1)
@@ -294,7 +287,7 @@ def add_fin(V, F, *, edge=None, height: float = 0.05):
         cand = np.flatnonzero(cnt == 2)
         edge = E[cand[np.argmax(V[E[cand, 0], 0])]]
     i, j = int(edge[0]), int(edge[1])
-    N = _vertex_normals(V, F)
+    N = vertex_normals(V, F, weighting="area")
     p = 0.5 * (V[i] + V[j]) + height * (N[i] + N[j]) / 2
     n = len(V)
     return np.concatenate([V, p[None]]), np.concatenate([F, [[i, j, n]]]), dict(edge=(min(i, j), max(i, j)))

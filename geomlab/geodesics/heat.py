@@ -20,11 +20,13 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse as sp
 
+from .._triangle_geometry import hat_gradients_and_areas as _hat_gradients
+from .._triangle_geometry import integrated_divergence as _divergence
 from .._validate import as_choice, as_positive
-from ..functions import _divergence, face_gradient, vertex_divergence
+from ..functions import face_gradient, vertex_divergence
 from ..intrinsic import intrinsic_delaunay
 from ..linalg import SPDSolver
-from ..laplacian import _hat_gradients, cotan_laplacian, mass_matrix
+from ..laplacian import cotan_laplacian, mass_matrix
 from ._support import prepare_mesh
 
 __all__ = ["HeatSolver", "heat_distance", "face_gradient", "vertex_divergence"]

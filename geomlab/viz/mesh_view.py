@@ -22,6 +22,7 @@ from typing import Callable
 
 import numpy as np
 
+from .. import _triangle_geometry as triangle_geometry
 from .._validate import as_choice, as_field, as_nonnegative_int, as_points, as_positive, check_mesh
 from ..meshpoint import MeshPoint
 from .colors import check_cmap, colormap_colors, legend_html, value_range
@@ -33,19 +34,19 @@ _DEFAULT_RGB = np.array([0.72, 0.78, 0.86])   # light steel blue for an uncolour
 
 # --------------------------------------------------------------------------- geometry helpers
 def face_normals(V, F) -> np.ndarray:
-    """Unit face normals, shape (m, 3); a degenerate face gets the zero vector."""
-    N = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
-    n = np.linalg.norm(N, axis=1, keepdims=True)
-    return np.divide(N, n, out=np.zeros_like(N), where=n > 0)
+    """Unit face normals, shape (m, 3); a degenerate face gets the zero vector.
+
+    :func:`geomlab.ddg.face_normals` without its input checks (the view's mesh is checked once).
+    """
+    return triangle_geometry.face_normals(V, F)
 
 
 def vertex_normals(V, F) -> np.ndarray:
-    """Area-weighted unit vertex normals, shape (n, 3) (zero for isolated vertices)."""
-    N = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])   # 2 * area * unit normal
-    n_v, idx = V.shape[0], F.ravel()
-    acc = np.stack([np.bincount(idx, weights=np.repeat(N[:, c], 3), minlength=n_v) for c in range(3)], axis=1)
-    n = np.linalg.norm(acc, axis=1, keepdims=True)
-    return np.divide(acc, n, out=np.zeros_like(acc), where=n > 0)
+    """Area-weighted unit vertex normals, shape (n, 3) (zero for isolated vertices).
+
+    :func:`geomlab.ddg.vertex_normals` ``(weighting="area")`` without its input checks.
+    """
+    return triangle_geometry.vertex_normals(V, F, weighting="area")
 
 
 def _closest_on_segment(p, a, b):

@@ -4,6 +4,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._validate import check_mesh
+from ..ddg import face_normals
 from ..geodesics.polyhedral import vertex_classes
 from ..geodesics.tracing import Tracer
 from ..meshpoint import MeshPoint
@@ -80,8 +81,7 @@ class TraceWidget(EventWidget):
         self.theta = event_number(theta, name="theta", lo=-MAX_ANGLE, hi=MAX_ANGLE) % (2 * np.pi)
         self.length = float(np.clip(0.5 * diag if length is None else length, 0.0, self.max_length))
         self._lift = 2e-3 * diag
-        N = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
-        self._fn = N / np.maximum(np.linalg.norm(N, axis=1, keepdims=True), 1e-300)
+        self._fn = face_normals(V, F)
         cls = vertex_classes(V, F, tol=1e-6)
         colors = np.array([_CLASS_COLORS[int(c)] for c in cls])
         self.view = MeshView(V, F, colors=colors, pickable=True, legend=False, width=width, height=height)
