@@ -29,7 +29,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from ._validate import as_choice, as_faces, as_index, as_nonnegative_int
-from .mesh import _edge_map
+from .mesh import edge_map
 
 __all__ = ["Adjacency", "RELATIONS"]
 
@@ -90,7 +90,7 @@ class Adjacency:
             n = as_nonnegative_int(n_vertices, name="n_vertices", minimum=n_ref)
         self.F = F
         self.n_vertices, self.n_faces = n, F.shape[0]
-        E, fe = _edge_map(F)
+        E, fe = edge_map(F)
         self.E, self.FE = E, fe
         self.n_edges = E.shape[0]
         m, e = self.n_faces, self.n_edges

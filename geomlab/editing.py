@@ -47,8 +47,12 @@ from __future__ import annotations
 
 import numpy as np
 
+from typing import TYPE_CHECKING
+
 from ._validate import as_index, as_points
-from .halfedge import HalfEdgeMesh
+
+if TYPE_CHECKING:                       # for the annotations only: halfedge imports this module
+    from .halfedge import HalfEdgeMesh
 
 __all__ = ["OPERATORS", "DELTAS", "triangle_split", "edge_split", "vertex_split", "edge_collapse",
            "edge_merge", "delete_vertex", "edge_swap", "link_condition", "apply"]
@@ -65,8 +69,17 @@ DELTAS = {"triangle_split": ((1, 3, 2), None), "edge_split": ((1, 3, 2), (1, 2, 
           "edge_swap": ((0, 0, 0), None)}
 
 
+#: what the operators use of a mesh: the half-edge arrays, the queries and the rebuild
+_HALFEDGE_API = ("V", "to", "twin", "next", "face", "vertex_halfedge", "one_ring", "to_faces", "from_faces")
+
+
 def _mesh(hm) -> HalfEdgeMesh:
-    if not isinstance(hm, HalfEdgeMesh):
+    """``hm`` if it is a :class:`~geomlab.halfedge.HalfEdgeMesh` (anything with its arrays and queries).
+
+    Checked by the attributes used, not by class: :mod:`geomlab.halfedge` offers these
+    operators as methods, so this module cannot import it (that would be an import cycle).
+    """
+    if not all(hasattr(hm, a) for a in _HALFEDGE_API):
         raise ValueError(f"hm: expected a HalfEdgeMesh, got {type(hm).__name__}")
     return hm
 
@@ -80,9 +93,10 @@ def _point(point, default, name="point") -> np.ndarray:
     return as_points(p[None], name=name, dim=3)[0]
 
 
-def _rebuild(V, F, op: str) -> HalfEdgeMesh:
+def _rebuild(hm, V, F, op: str) -> HalfEdgeMesh:
+    """A new mesh of the class of ``hm`` from the edited faces (re-validated)."""
     try:
-        return HalfEdgeMesh.from_faces(F, V)
+        return type(hm).from_faces(F, V)
     except ValueError as exc:                              # safety net: never return a broken mesh
         raise ValueError(f"{op}: the result would not be a valid manifold mesh ({exc})") from None
 
@@ -131,6 +145,7 @@ def triangle_split(hm, f, point=None) -> HalfEdgeMesh:
     Examples
     --------
     >>> import numpy as np
+    >>> from geomlab.halfedge import HalfEdgeMesh
     >>> hm = HalfEdgeMesh.from_faces([[0, 1, 2]], np.eye(3))
     >>> hm.triangle_split(0).to_faces().tolist()
     [[0, 1, 3], [1, 2, 3], [2, 0, 3]]
@@ -143,7 +158,7 @@ def triangle_split(hm, f, point=None) -> HalfEdgeMesh:
     n = hm.V.shape[0]
     F2 = np.concatenate([F, [[b, c, n], [c, a, n]]])
     F2[f] = [a, b, n]
-    return _rebuild(np.vstack([hm.V, p]), F2, "triangle_split")
+    return _rebuild(hm, np.vstack([hm.V, p]), F2, "triangle_split")
 
 
 def edge_split(hm, e, point=None) -> HalfEdgeMesh:
@@ -167,6 +182,7 @@ def edge_split(hm, e, point=None) -> HalfEdgeMesh:
     Examples
     --------
     >>> import numpy as np
+    >>> from geomlab.halfedge import HalfEdgeMesh
     >>> hm = HalfEdgeMesh.from_faces([[0, 1, 2]], np.eye(3))
     >>> hm.edge_split(0).to_faces().tolist()
     [[3, 1, 2], [0, 3, 2]]
@@ -188,7 +204,7 @@ def edge_split(hm, e, point=None) -> HalfEdgeMesh:
         F2[f] = [n, t, o]
         new.append([s, n, o])
     F2 = np.concatenate([F2, np.asarray(new, dtype=np.int64).reshape(-1, 3)])
-    return _rebuild(np.vstack([hm.V, p]), F2, "edge_split")
+    return _rebuild(hm, np.vstack([hm.V, p]), F2, "edge_split")
 
 
 def vertex_split(hm, v, a, b, point=None) -> HalfEdgeMesh:
@@ -230,6 +246,7 @@ def vertex_split(hm, v, a, b, point=None) -> HalfEdgeMesh:
     Examples
     --------
     >>> import numpy as np
+    >>> from geomlab.halfedge import HalfEdgeMesh
     >>> V = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [-1, 0, 0], [0, -1, 0.]])
     >>> hm = HalfEdgeMesh.from_faces([[0, 1, 2], [0, 2, 3], [0, 3, 4], [0, 4, 1]], V)
     >>> hm2 = hm.vertex_split(0, 1, 3)
@@ -286,7 +303,7 @@ def vertex_split(hm, v, a, b, point=None) -> HalfEdgeMesh:
     if b is not None:
         new.append([n, b, v])
     F2 = np.concatenate([F2, np.asarray(new, dtype=np.int64)])
-    return _rebuild(np.vstack([hm.V, p]), F2, "vertex_split")
+    return _rebuild(hm, np.vstack([hm.V, p]), F2, "vertex_split")
 
 
 # ----------------------------------------------------------------------------- simplification (§2.2.2)
@@ -319,6 +336,7 @@ def link_condition(hm, e) -> tuple[bool, str]:
     Examples
     --------
     >>> import numpy as np
+    >>> from geomlab.halfedge import HalfEdgeMesh
     >>> V = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1.]])
     >>> tet = HalfEdgeMesh.from_faces([[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]], V)
     >>> link_condition(tet, 0)[0]
@@ -381,6 +399,7 @@ def edge_collapse(hm, e, point=None) -> HalfEdgeMesh:
     Examples
     --------
     >>> import numpy as np
+    >>> from geomlab.halfedge import HalfEdgeMesh
     >>> V = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [-1, 0, 0], [0, -1, 0.]])
     >>> hm = HalfEdgeMesh.from_faces([[0, 1, 2], [0, 2, 3], [0, 3, 4], [0, 4, 1]], V)
     >>> hm.edge_collapse(hm.edge_index(0, 1)).to_faces().tolist()
@@ -400,7 +419,7 @@ def edge_collapse(hm, e, point=None) -> HalfEdgeMesh:
     V2 = hm.V.copy()
     V2[u] = p
     V2, F2 = _remove_vertex(V2, F2, w)
-    return _rebuild(V2, F2, "edge_collapse")
+    return _rebuild(hm, V2, F2, "edge_collapse")
 
 
 def _check_new_edge(hm, x, y, op):
@@ -439,6 +458,7 @@ def edge_merge(hm, v, *, diagonal=None) -> HalfEdgeMesh:
     Examples
     --------
     >>> import numpy as np
+    >>> from geomlab.halfedge import HalfEdgeMesh
     >>> V = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [-1, 0, 0], [0, -1, 0.]])
     >>> hm = HalfEdgeMesh.from_faces([[0, 1, 2], [0, 2, 3], [0, 3, 4], [0, 4, 1]], V)
     >>> hm.edge_merge(0).to_faces().tolist()
@@ -482,7 +502,7 @@ def edge_merge(hm, v, *, diagonal=None) -> HalfEdgeMesh:
         new = [[r[0], r[1], r[2]], [r[0], r[2], r[3]]]
     F2 = np.concatenate([np.delete(F, faces, axis=0), np.asarray(new, dtype=np.int64)])
     V2, F2 = _remove_vertex(hm.V, F2, v)
-    return _rebuild(V2, F2, "edge_merge")
+    return _rebuild(hm, V2, F2, "edge_merge")
 
 
 def delete_vertex(hm, v) -> HalfEdgeMesh:
@@ -509,6 +529,7 @@ def delete_vertex(hm, v) -> HalfEdgeMesh:
     Examples
     --------
     >>> import numpy as np
+    >>> from geomlab.halfedge import HalfEdgeMesh
     >>> hm = HalfEdgeMesh.from_faces([[0, 1, 2]], np.eye(3)).triangle_split(0)
     >>> hm.delete_vertex(3).to_faces().tolist()
     [[2, 0, 1]]
@@ -537,7 +558,7 @@ def delete_vertex(hm, v) -> HalfEdgeMesh:
         new = np.asarray([ring], dtype=np.int64)
     F2 = np.concatenate([np.delete(F, faces, axis=0), new])
     V2, F2 = _remove_vertex(hm.V, F2, v)
-    return _rebuild(V2, F2, "delete_vertex")
+    return _rebuild(hm, V2, F2, "delete_vertex")
 
 
 # ----------------------------------------------------------------------------- neutral (§2.2.3)
@@ -573,6 +594,7 @@ def edge_swap(hm, e, *, check_convex=True) -> HalfEdgeMesh:
     Examples
     --------
     >>> import numpy as np
+    >>> from geomlab.halfedge import HalfEdgeMesh
     >>> V = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0.]])
     >>> hm = HalfEdgeMesh.from_faces([[0, 1, 2], [0, 2, 3]], V)
     >>> hm.edge_swap(hm.edge_index(0, 2)).to_faces().tolist()
@@ -600,7 +622,7 @@ def edge_swap(hm, e, *, check_convex=True) -> HalfEdgeMesh:
     F2 = F.copy()
     F2[hm.face[h0]] = [u, b, a]
     F2[hm.face[h1]] = [b, w, a]
-    return _rebuild(hm.V, F2, "edge_swap")
+    return _rebuild(hm, hm.V, F2, "edge_swap")
 
 
 def apply(hm, op: str, element, **kw) -> HalfEdgeMesh:
@@ -611,6 +633,7 @@ def apply(hm, op: str, element, **kw) -> HalfEdgeMesh:
     Examples
     --------
     >>> import numpy as np
+    >>> from geomlab.halfedge import HalfEdgeMesh
     >>> hm = HalfEdgeMesh.from_faces([[0, 1, 2]], np.eye(3))
     >>> apply(hm, "triangle_split", 0).n_faces
     3

@@ -21,14 +21,16 @@ each face; boundary half-edges run around each hole with the hole on their
 left.
 
 The editing operators of §2.2 are methods returning a *new* mesh; they are
-implemented in :mod:`geomlab.editing`.
+implemented in :mod:`geomlab.editing` (which uses only the arrays and queries of
+the mesh it is given, so the dependency runs one way: this module imports it).
 """
 from __future__ import annotations
 
 import numpy as np
 
+from . import editing
 from ._validate import as_index, check_mesh
-from .mesh import _check_manifold_em, _edge_map, _inconsistent_em
+from .mesh import check_manifold_from_edge_map, edge_map, inconsistent_edges_from_edge_map
 
 __all__ = ["HalfEdgeMesh"]
 
@@ -118,9 +120,9 @@ class HalfEdgeMesh:
         [0, -1, -1, 0, 0, -1]
         """
         V, F = check_mesh(V, F)
-        E, fe = _edge_map(F)
-        _check_manifold_em(F, E, fe)
-        bad = _inconsistent_em(F, E, fe)
+        E, fe = edge_map(F)
+        check_manifold_from_edge_map(F, E, fe)
+        bad = inconsistent_edges_from_edge_map(F, E, fe)
         if bad.shape[0]:
             raise ValueError(f"F: edge(s) {bad[:10].tolist()} are traversed in the same direction by both "
                              "of their faces (inconsistent orientation); expected consistently oriented "
@@ -425,38 +427,31 @@ class HalfEdgeMesh:
     # ------------------------------------------------------------------ editing (§2.2)
     def triangle_split(self, f, point=None):
         """See :func:`geomlab.editing.triangle_split`."""
-        from .editing import triangle_split
-        return triangle_split(self, f, point)
+        return editing.triangle_split(self, f, point)
 
     def edge_split(self, e, point=None):
         """See :func:`geomlab.editing.edge_split`."""
-        from .editing import edge_split
-        return edge_split(self, e, point)
+        return editing.edge_split(self, e, point)
 
     def vertex_split(self, v, a, b, point=None):
         """See :func:`geomlab.editing.vertex_split`."""
-        from .editing import vertex_split
-        return vertex_split(self, v, a, b, point)
+        return editing.vertex_split(self, v, a, b, point)
 
     def edge_collapse(self, e, point=None):
         """See :func:`geomlab.editing.edge_collapse`."""
-        from .editing import edge_collapse
-        return edge_collapse(self, e, point)
+        return editing.edge_collapse(self, e, point)
 
     def edge_merge(self, v, *, diagonal=None):
         """See :func:`geomlab.editing.edge_merge`."""
-        from .editing import edge_merge
-        return edge_merge(self, v, diagonal=diagonal)
+        return editing.edge_merge(self, v, diagonal=diagonal)
 
     def delete_vertex(self, v):
         """See :func:`geomlab.editing.delete_vertex`."""
-        from .editing import delete_vertex
-        return delete_vertex(self, v)
+        return editing.delete_vertex(self, v)
 
     def edge_swap(self, e, *, check_convex=True):
         """See :func:`geomlab.editing.edge_swap`."""
-        from .editing import edge_swap
-        return edge_swap(self, e, check_convex=check_convex)
+        return editing.edge_swap(self, e, check_convex=check_convex)
 
     def __repr__(self) -> str:
         return (f"HalfEdgeMesh(v={self.n_vertices}, e={self.n_edges}, f={self.n_faces}, "

@@ -42,8 +42,14 @@ def _faces(F) -> np.ndarray:
     return as_faces(F)
 
 
-def _edge_map(F: np.ndarray):
-    """Unique edges ``E`` (e, 2) and per-face edge ids ``fe`` (m, 3) of a validated ``F``."""
+def edge_map(F: np.ndarray):
+    """Unique edges ``E`` (e, 2) and per-face edge ids ``fe`` (m, 3) of a validated ``F`` (§2.1.3).
+
+    :func:`edges` and :func:`face_edges` in one pass (``fe[f, k]`` is the edge
+    ``(F[f, k], F[f, k+1])``).  The ``*_from_edge_map`` functions take its output, so a
+    caller that needs several of them (:mod:`geomlab.halfedge`, :mod:`geomlab.parametrization`)
+    sorts the edges once.  ``F`` must already be validated (:func:`geomlab._validate.as_faces`).
+    """
     m = F.shape[0]
     n = int(F.max()) + 1
     a = F.ravel()                                   # corner k of face f: F[f, k]
@@ -88,7 +94,7 @@ def edges(F) -> np.ndarray:
     >>> edges([[0, 1, 2], [0, 2, 3]]).tolist()
     [[0, 1], [0, 2], [0, 3], [1, 2], [2, 3]]
     """
-    return _edge_map(_faces(F))[0]
+    return edge_map(_faces(F))[0]
 
 
 def face_edges(F) -> np.ndarray:
@@ -108,7 +114,7 @@ def face_edges(F) -> np.ndarray:
     >>> face_edges([[0, 1, 2], [0, 2, 3]]).tolist()
     [[0, 3, 1], [1, 4, 2]]
     """
-    return _edge_map(_faces(F))[1]
+    return edge_map(_faces(F))[1]
 
 
 def edge_face_counts(F) -> np.ndarray:
@@ -120,7 +126,7 @@ def edge_face_counts(F) -> np.ndarray:
     [1, 2, 1, 1, 1]
     """
     F = _faces(F)
-    E, fe = _edge_map(F)
+    E, fe = edge_map(F)
     return np.bincount(fe.ravel(), minlength=E.shape[0])
 
 
@@ -147,7 +153,7 @@ def boundary_edges(F) -> np.ndarray:
     [[0, 1], [0, 3], [1, 2], [2, 3]]
     """
     F = _faces(F)
-    E, fe = _edge_map(F)
+    E, fe = edge_map(F)
     cnt = np.bincount(fe.ravel(), minlength=E.shape[0])
     return E[cnt == 1]
 
@@ -181,9 +187,9 @@ def boundary_vertices(F, *, n_vertices: int | None = None) -> np.ndarray:
     return mask
 
 
-def _directed_boundary(F: np.ndarray):
-    """Boundary half-edges ``(a, b)`` as traversed by their face."""
-    E, fe = _edge_map(F)
+def directed_boundary(F: np.ndarray):
+    """Boundary half-edges ``(a, b)`` (two (k,) int64 arrays) as traversed by their face, of a validated ``F``."""
+    E, fe = edge_map(F)
     cnt = np.bincount(fe.ravel(), minlength=E.shape[0])
     mask = (cnt == 1)[fe.ravel()]
     a = F.ravel()[mask]
@@ -243,7 +249,7 @@ def boundary_loops(F) -> list[np.ndarray]:
     [[0, 1, 2], [0, 3, 4]]
     """
     F = _faces(F)
-    E, fe = _edge_map(F)
+    E, fe = edge_map(F)
     cnt = np.bincount(fe.ravel(), minlength=E.shape[0])
     if np.any(cnt > 2):
         bad = E[cnt > 2]
@@ -373,11 +379,12 @@ def connected_components(F):
     (2, [0, 1, 0])
     """
     F = _faces(F)
-    E, fe = _edge_map(F)
-    return _components(F, fe, E.shape[0])
+    E, fe = edge_map(F)
+    return components_from_edge_map(F, fe, E.shape[0])
 
 
-def _components(F, fe, n_edges):
+def components_from_edge_map(F, fe, n_edges):
+    """:func:`connected_components` ``(F)`` from the face edge ids ``fe`` of :func:`edge_map`."""
     A = _face_adjacency(F, fe, n_edges)
     c, lab = _cc(A, directed=False)
     # renumber in order of first appearance (deterministic, independent of scipy internals)
@@ -426,8 +433,8 @@ def split_components(V, F):
     """
     V, F = check_mesh(V, F)
     n, m = V.shape[0], F.shape[0]
-    E, fe = _edge_map(F)
-    c, lab = _components(F, fe, E.shape[0])
+    E, fe = edge_map(F)
+    c, lab = components_from_edge_map(F, fe, E.shape[0])
     key = np.unique(np.repeat(lab, 3) * n + F.ravel())     # (component, vertex), sorted
     comp_of_key, vert_of_key = np.divmod(key, n)
     vstart = np.searchsorted(comp_of_key, np.arange(c + 1))
@@ -462,7 +469,7 @@ def nonmanifold_edges(F) -> np.ndarray:
     [[0, 1]]
     """
     F = _faces(F)
-    E, fe = _edge_map(F)
+    E, fe = edge_map(F)
     cnt = np.bincount(fe.ravel(), minlength=E.shape[0])
     return E[cnt > 2]
 
@@ -509,7 +516,7 @@ def nonmanifold_vertices(F) -> np.ndarray:
     [0]
     """
     F = _faces(F)
-    E, fe = _edge_map(F)
+    E, fe = edge_map(F)
     cnt = np.bincount(fe.ravel(), minlength=E.shape[0])
     fans = _fans_per_vertex(F, fe, E.shape[0])
     bad = fans > 1
@@ -569,11 +576,12 @@ def check_manifold(F, *, name: str = "F") -> np.ndarray:
     ValueError: F: non-manifold vertex/vertices [0] (faces around them form more than one fan); expected a manifold mesh; repair it with geomlab.mesh.make_manifold(V, F)
     """
     F = as_faces(F, name=name)
-    _check_manifold_em(F, *_edge_map(F), name)
+    check_manifold_from_edge_map(F, *edge_map(F), name=name)
     return F
 
 
-def _check_manifold_em(F, E, fe, name="F"):
+def check_manifold_from_edge_map(F, E, fe, *, name: str = "F") -> None:
+    """:func:`check_manifold` ``(F)`` from the output ``E, fe`` of :func:`edge_map` (same messages)."""
     cnt = np.bincount(fe.ravel(), minlength=E.shape[0])
     if np.any(cnt > 2):
         bad = E[cnt > 2]
@@ -664,7 +672,7 @@ def _split_by_fans(F: np.ndarray, lab: np.ndarray, n: int):
 
 def _make_manifold_faces(F: np.ndarray, n: int):
     """``(F2, parent)`` of :func:`make_manifold` for validated faces and ``n`` vertices."""
-    E, fe = _edge_map(F)
+    E, fe = edge_map(F)
     cnt = np.bincount(fe.ravel(), minlength=E.shape[0])
     s, t, fwd = _glued_sides(F, fe, cnt)
     F2, parent = _split_by_fans(F, _fan_labels(F, s, t, fwd), n)
@@ -673,7 +681,7 @@ def _make_manifold_faces(F: np.ndarray, n: int):
         # surfaces sharing an edge, paired across): the paired copies still share
         # both endpoints.  Such edges are cut completely (no gluing); then every
         # fan holds at most two of their faces, at its two ends.
-        E2, fe2 = _edge_map(F2)
+        E2, fe2 = edge_map(F2)
         cnt2 = np.bincount(fe2.ravel(), minlength=E2.shape[0])
         still = np.zeros(E.shape[0], dtype=bool)
         still[fe.ravel()[(cnt2 > 2)[fe2.ravel()]]] = True
@@ -774,7 +782,7 @@ def make_manifold(V, F):
 
 def _orientation_cover(F: np.ndarray, name: str = "F", em=None):
     """Labels of the orientation double cover: (plus_label (m,), minus_label (m,), fe, E)."""
-    E, fe = _edge_map(F) if em is None else em
+    E, fe = edge_map(F) if em is None else em
     cnt = np.bincount(fe.ravel(), minlength=E.shape[0])
     if np.any(cnt > 2):
         raise ValueError(f"{name}: non-manifold edge(s) {E[cnt > 2][:10].tolist()}; "
@@ -814,10 +822,11 @@ def inconsistent_edges(F) -> np.ndarray:
     [[0, 1]]
     """
     F = _faces(F)
-    return _inconsistent_em(F, *_edge_map(F))
+    return inconsistent_edges_from_edge_map(F, *edge_map(F))
 
 
-def _inconsistent_em(F, E, fe):
+def inconsistent_edges_from_edge_map(F, E, fe):
+    """:func:`inconsistent_edges` ``(F)`` from the output ``E, fe`` of :func:`edge_map`."""
     cnt = np.bincount(fe.ravel(), minlength=E.shape[0])
     forward = (F.ravel() < F[:, [1, 2, 0]].ravel()).astype(np.int64)
     n_fwd = np.bincount(fe.ravel(), weights=forward, minlength=E.shape[0])
@@ -907,12 +916,12 @@ def orient(F) -> np.ndarray:
     plus, minus = cover[0], cover[1]
     if np.any(plus == minus):
         f = int(np.flatnonzero(plus == minus)[0])
-        c, lab = _components(F, cover[2], cover[3].shape[0])
+        c, lab = components_from_edge_map(F, cover[2], cover[3].shape[0])
         raise ValueError(f"F: component {int(lab[f])} is not orientable (e.g. face {f} = {F[f].tolist()} "
                          "is reached with both orientations around a closed path, as on a Möbius strip); "
                          "expected an orientable mesh")
     plus, minus, fe, E = cover
-    _, lab = _components(F, fe, E.shape[0])
+    _, lab = components_from_edge_map(F, fe, E.shape[0])
     _, first = np.unique(lab, return_index=True)
     keep_label = plus[first][lab]                   # cover component of the root's "kept" copy
     flip = plus != keep_label
@@ -951,7 +960,7 @@ def euler_characteristic(F) -> int:
     1
     """
     F = _faces(F)
-    E, _ = _edge_map(F)
+    E, _ = edge_map(F)
     v = np.count_nonzero(np.bincount(F.ravel()))        # referenced vertices only
     return int(v - E.shape[0] + F.shape[0])
 
@@ -970,7 +979,7 @@ def topology(F) -> dict:
     (1, 1, 0)
     """
     F = _faces(F)
-    E, fe = _edge_map(F)
+    E, fe = edge_map(F)
     cnt = np.bincount(fe.ravel(), minlength=E.shape[0])
     v, e, f = int(np.unique(F).size), int(E.shape[0]), int(F.shape[0])
     c, _ = connected_components(F)
@@ -1016,15 +1025,15 @@ def genus(F) -> int:
     0
     """
     F = _faces(F)
-    em = _edge_map(F)
-    _check_manifold_em(F, *em)
+    em = edge_map(F)
+    check_manifold_from_edge_map(F, *em)
     plus, minus, fe, E = _orientation_cover(F, em=em)
     if np.any(plus == minus):
         f = int(np.flatnonzero(plus == minus)[0])
         raise ValueError(f"F: the mesh is non-orientable (witness face {f}); the genus formula "
                          "chi = 2(c - g) - b holds for orientable meshes only")
     chi = int(np.count_nonzero(np.bincount(F.ravel())) - E.shape[0] + F.shape[0])
-    c, _ = _components(F, fe, E.shape[0])
+    c, _ = components_from_edge_map(F, fe, E.shape[0])
     b = _count_boundary_loops(F, E, fe)
     twice = 2 * c - b - chi
     return int(twice // 2)

@@ -169,7 +169,11 @@ def _disk(V, F):
     One edge map serves all the checks; any failure is reported by :func:`_disk_refusal`, whose
     checks (in this order) name the problem and its repair.
     """
-    from .mesh import _check_manifold_em, _components, _edge_map, _inconsistent_em, boundary_loops
+    from .mesh import boundary_loops
+    from .mesh import check_manifold_from_edge_map as _check_manifold_em
+    from .mesh import components_from_edge_map as _components
+    from .mesh import edge_map as _edge_map
+    from .mesh import inconsistent_edges_from_edge_map as _inconsistent_em
     V, F = check_mesh(V, F)
     E, fe = _edge_map(F)
     try:
@@ -488,7 +492,7 @@ def harmonic(V, F, *, boundary="circle", spacing: str = "chord") -> np.ndarray:
 # ----------------------------------------------------------------------------- free boundary (conformal)
 
 def _boundary_halfedges(F):
-    from .mesh import _directed_boundary
+    from .mesh import directed_boundary as _directed_boundary
     return _directed_boundary(F)
 
 
