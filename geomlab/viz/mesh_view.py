@@ -25,6 +25,7 @@ import numpy as np
 from .. import _triangle_geometry as triangle_geometry
 from .._validate import as_choice, as_field, as_nonnegative_int, as_points, as_positive, check_mesh
 from ..meshpoint import MeshPoint
+from . import snapshot as _snapshot
 from .colors import check_cmap, colormap_colors, legend_html, value_range
 
 __all__ = ["MeshView", "Pick", "barycentric_in_triangle", "vertex_normals", "face_normals"]
@@ -233,8 +234,9 @@ class MeshView:
     True
     """
 
-    #: every live MeshView (the browser tests inspect them from the kernel)
-    instances: "weakref.WeakSet[MeshView]" = weakref.WeakSet()
+    #: every live MeshView (the browser tests inspect them from the kernel; the snapshot
+    #: formatter finds the views of a displayed widget among them): :data:`geomlab.viz.snapshot.LIVE_VIEWS`
+    instances: "weakref.WeakSet[MeshView]" = _snapshot.LIVE_VIEWS
 
     def __init__(self, V, F, *, scalars=None, colors=None, cmap="viridis", vmin=None, vmax=None,
                  shading="smooth", wireframe=False, legend=True, width=600, height=420,
@@ -320,8 +322,7 @@ class MeshView:
         MeshView.instances.add(self)
         self._refresh_legend()
         # a static picture beside the live widget whenever a Box holding this view is displayed
-        from . import snapshot
-        snapshot.install_formatter()
+        _snapshot.install_formatter()
 
     # ----------------------------------------------------------------- display
     def _ipython_display_(self):
@@ -331,16 +332,14 @@ class MeshView:
     def _repr_mimebundle_(self, **kwargs):
         """The widget's bundle plus a static ``image/png`` of the view (see :mod:`geomlab.viz.snapshot`)."""
         bundle = self.widget._repr_mimebundle_(**kwargs)
-        from . import snapshot
-        if snapshot.enabled() and isinstance(bundle, dict):
+        if _snapshot.enabled() and isinstance(bundle, dict):
             bundle = dict(bundle)
-            bundle["image/png"] = snapshot.png(self)
+            bundle["image/png"] = _snapshot.png(self)
         return bundle
 
     def snapshot(self):
         """The view as it is now, rendered in Python: (height, width, 3) uint8 (:func:`geomlab.viz.snapshot.render`)."""
-        from .snapshot import render
-        return render(self)
+        return _snapshot.render(self)
 
     # ----------------------------------------------------------------- internal builders
     @staticmethod

@@ -33,10 +33,18 @@ from __future__ import annotations
 import base64
 import io
 import os
+import weakref
 
 import numpy as np
 
-__all__ = ["render", "to_png", "png", "views_in", "widget_png", "install_formatter", "enabled"]
+from .._triangle_geometry import vertex_normals
+
+__all__ = ["render", "to_png", "png", "views_in", "widget_png", "install_formatter", "enabled", "LIVE_VIEWS"]
+
+#: every live :class:`~geomlab.viz.MeshView` (weak references; it is ``MeshView.instances``): the
+#: views :func:`views_in` looks for inside a displayed widget.  Kept here so that this module needs
+#: not import :mod:`geomlab.viz.mesh_view` (which imports this one).
+LIVE_VIEWS: "weakref.WeakSet" = weakref.WeakSet()
 
 _AMBIENT, _DIFFUSE = 0.45, 0.65
 _LIGHT_OFFSET = np.array([1.0, 2.0, 3.0])      # the DirectionalLight's position in camera coordinates
@@ -251,8 +259,7 @@ def render(view, *, supersample: int = 2) -> np.ndarray:
     light = cam.eye + cam.R @ _LIGHT_OFFSET                       # the light is a child of the camera
     light_dir = light / max(np.linalg.norm(light), 1e-300)       # towards the light from its target (origin)
     flat = view.shading == "flat"
-    from .mesh_view import vertex_normals
-    Nv = None if flat else vertex_normals(V, F)
+    Nv = None if flat else vertex_normals(V, F, weighting="area")
     if view.mesh.visible:
         _triangles(img, zinv, cam, V, F, np.asarray(view.colors, dtype=float), Nv, flat, light_dir)
     diag = float(np.linalg.norm(V.max(axis=0) - V.min(axis=0))) or 1.0
@@ -292,9 +299,8 @@ def png(view) -> str:
 # --------------------------------------------------------------------------- widgets and IPython
 def views_in(widget) -> list:
     """The MeshViews whose widget (or renderer) is ``widget`` or inside it, in display order."""
-    from .mesh_view import MeshView
     by_id = {}
-    for v in list(MeshView.instances):
+    for v in list(LIVE_VIEWS):
         by_id[id(v.widget)] = v
         by_id[id(v.renderer)] = v
     found, stack, seen = [], [widget], set()
