@@ -585,8 +585,13 @@ def _arap_edges(V, F, weights):
     return W.tocsr(), I, J, w
 
 
-def _best_rotations(S):
-    """Rotations maximizing tr(R S) for a stack S (n, 3, 3): R = V diag(1, 1, det(V U^T)) U^T."""
+def best_rotations(S):
+    r"""The ARAP local step (§12.6): rotations (n, 3, 3) maximizing tr(R S) for a stack S (n, 3, 3).
+
+    With :math:`S = U \Sigma V^T`, :math:`R = V \operatorname{diag}(1, 1, \det(V U^T)) U^T`
+    (a reflection is turned into the closest rotation; Sorkine & Alexa, SGP 2007, §3).  ``S`` is
+    not checked; not in ``__all__``.
+    """
     U, _, Vt = np.linalg.svd(S)
     Vm = np.swapaxes(Vt, 1, 2)
     d = np.sign(np.linalg.det(Vm @ np.swapaxes(U, 1, 2)))
@@ -596,12 +601,17 @@ def _best_rotations(S):
     return Vm @ np.swapaxes(U, 1, 2)
 
 
+#: the old name, still imported by geomlab/exercises/ch12.py (edited by another change; tests/test_imports.py
+#: lists it as pending): remove once that module imports best_rotations
+_best_rotations = best_rotations
+
+
 def _local_step(V, X, I, J, w, n):
     e = V[I] - V[J]
     ep = X[I] - X[J]
     P = (w[:, None, None] * e[:, :, None] * ep[:, None, :]).reshape(-1, 9)
     S = np.stack([np.bincount(I, P[:, c], minlength=n) for c in range(9)], axis=1).reshape(n, 3, 3)
-    return _best_rotations(S)
+    return best_rotations(S)
 
 
 def _energy(V, X, R, I, J, w):

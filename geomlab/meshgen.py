@@ -49,12 +49,24 @@ def _out(V, F):
     return np.ascontiguousarray(V, dtype=np.float64), np.ascontiguousarray(F, dtype=np.int64)
 
 
-def _grid_faces(n_rows, n_cols, *, wrap_cols=False, wrap_rows=False):
+def grid_faces(n_rows, n_cols, *, wrap_cols=False, wrap_rows=False):
     """Two triangles per cell of an ``n_rows x n_cols`` vertex grid (index ``i*n_cols + j``).
 
     Cell ``(i, j)`` spans rows ``i, i+1`` and columns ``j, j+1``; the
     triangles are CCW when row index grows along ``v`` and column index along
-    ``u`` with ``s_u x s_v`` pointing outward.
+    ``u`` with ``s_u x s_v`` pointing outward.  Shared by the generators here and by
+    the parametric grids of :mod:`geomlab.parametric` (§1.2); not in ``__all__``.
+
+    Parameters
+    ----------
+    n_rows, n_cols : int
+        Grid size in vertices.
+    wrap_cols, wrap_rows : bool, keyword-only
+        Join the last column (row) to the first one (a closed direction).
+
+    Returns
+    -------
+    F : (2 * cells, 3) int64
     """
     ni = n_rows if wrap_rows else n_rows - 1
     nj = n_cols if wrap_cols else n_cols - 1
@@ -173,7 +185,7 @@ def uv_sphere(n_lon: int = 32, n_lat: int = 16, *, radius: float = 1.0):
     vv, uu = np.meshgrid(v, u, indexing="ij")
     ring = np.stack([np.cos(uu) * np.cos(vv), np.sin(uu) * np.cos(vv), np.sin(vv)], -1).reshape(-1, 3)
     V = np.concatenate([ring, [[0, 0, -1], [0, 0, 1]]]) * r
-    F = [_grid_faces(n_lat - 1, n_lon, wrap_cols=True)] if n_lat > 2 else []
+    F = [grid_faces(n_lat - 1, n_lon, wrap_cols=True)] if n_lat > 2 else []
     south, north = V.shape[0] - 2, V.shape[0] - 1
     j = np.arange(n_lon)
     j1 = (j + 1) % n_lon
@@ -218,7 +230,7 @@ def hemisphere(n_lon: int = 32, n_lat: int = 8, *, radius: float = 1.0):
     vv, uu = np.meshgrid(v, u, indexing="ij")
     ring = np.stack([np.cos(uu) * np.cos(vv), np.sin(uu) * np.cos(vv), np.sin(vv)], -1).reshape(-1, 3)
     V = np.concatenate([ring, [[0, 0, 1]]]) * r
-    F = [_grid_faces(n_lat, n_lon, wrap_cols=True)] if n_lat > 1 else []
+    F = [grid_faces(n_lat, n_lon, wrap_cols=True)] if n_lat > 1 else []
     j = np.arange(n_lon)
     top = (n_lat - 1) * n_lon
     F.append(np.stack([np.full(n_lon, V.shape[0] - 1), top + j, top + (j + 1) % n_lon], 1))
@@ -303,7 +315,7 @@ def torus(R: float = 1.0, r: float = 0.4, *, n_major: int = 48, n_minor: int = 2
     vv, uu = np.meshgrid(v, u, indexing="ij")
     w = R + r * np.cos(vv)
     V = np.stack([w * np.cos(uu), w * np.sin(uu), r * np.sin(vv)], -1).reshape(-1, 3)
-    return _out(V, _grid_faces(n_minor, n_major, wrap_cols=True, wrap_rows=True))
+    return _out(V, grid_faces(n_minor, n_major, wrap_cols=True, wrap_rows=True))
 
 
 # Kuhn (Freudenthal) split of the unit cube into 6 tetrahedra sharing the main diagonal;
@@ -496,7 +508,7 @@ def cube(subdivisions: int = 4, *, size: float = 2.0):
     g = np.arange(s + 1)
     a, b = np.meshgrid(g, g, indexing="ij")
     a, b = a.ravel(), b.ravel()
-    quad = _grid_faces(s + 1, s + 1)
+    quad = grid_faces(s + 1, s + 1)
     Vs, Fs = [], []
     # for each axis and side: (u axis, v axis) chosen so that u x v = outward normal
     for axis in range(3):
@@ -556,7 +568,7 @@ def disk(n_rings: int = 8, n_sectors: int = 32, *, radius: float = 1.0):
     j = np.arange(ns)
     F = [np.stack([np.zeros(ns, dtype=np.int64), 1 + j, 1 + (j + 1) % ns], 1)]
     if nr > 1:
-        F.append(1 + _grid_faces(nr, ns, wrap_cols=True)[:, [0, 2, 1]])
+        F.append(1 + grid_faces(nr, ns, wrap_cols=True)[:, [0, 2, 1]])
     return _out(V, np.concatenate(F))
 
 
@@ -615,15 +627,19 @@ def mobius(n_u: int = 48, n_v: int = 6, *, width: float = 0.4):
 
 # ----------------------------------------------------------------------------- scans
 
-def _scan_radius(D):
-    """Radius of the organic star-shaped 'scan' surface in unit directions D (k, 3)."""
+def scan_radius(D):
+    """Radius ``r(d)`` (k,) of the star-shaped 'scan' surface in the unit directions ``D`` (k, 3).
+
+    The surface of :func:`scan_surface` is ``{r(d) d}``; the chapter 10 widget measures
+    the noise of a smoothed scan as the radial distance to it.  ``D`` is not checked.
+    """
     x, y, z = D.T
     return (1.0 + 0.18 * np.sin(3 * x + 1.0) * np.cos(2 * y - 0.5)
             + 0.12 * np.cos(4 * z + 2 * x) + 0.25 * np.exp(-8 * ((x - 0.6) ** 2 + (z - 0.5) ** 2)))
 
 
 def _scan_grad_radius(D):
-    """Analytic gradient of :func:`_scan_radius` (k, 3).
+    """Analytic gradient of :func:`scan_radius` (k, 3).
 
     Written out term by term rather than by central differences: a difference
     quotient with h = 1e-6 divides the last-bit differences of ``np.exp`` and
@@ -674,7 +690,7 @@ def scan_surface(D):
     if np.any(nrm == 0):
         raise ValueError("D: contains a zero vector; expected non-zero directions")
     D = D / nrm
-    r = _scan_radius(D)
+    r = scan_radius(D)
     gr = _scan_grad_radius(D)
     gt = gr - np.einsum("ij,ij->i", gr, D)[:, None] * D        # tangential gradient of r
     G = D - gt / r[:, None]

@@ -546,9 +546,9 @@ def sample_surface(surface, nu: int = 32, nv: int = 16):
     P = surface.eval(uu, vv).reshape(-1, 3)
     if not np.all(np.isfinite(P)):
         raise ValueError("surface: evaluates to NaN or inf on its domain; expected finite points")
-    from .meshgen import _grid_faces
+    from .meshgen import grid_faces
     from .io import merge_duplicate_vertices
-    F = _grid_faces(nv, nu)
+    F = grid_faces(nv, nu)
     diag = float(np.linalg.norm(P.max(0) - P.min(0)))
     V, F, _ = merge_duplicate_vertices(P, F, tol=1e-9 * max(diag, 1e-300))
     return V, F

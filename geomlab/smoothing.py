@@ -90,8 +90,32 @@ def _boundary_vertices(F, n):
     return boundary_vertices(F, n_vertices=n)
 
 
-class _Operator:
-    """``W = L_w`` (n, n), mass ``m`` (n,), and the free / fixed vertex split."""
+class SmoothingOperator:
+    """The operator every smoothing scheme here steps with: ``W = L_w`` (n, n), mass ``m`` (n,),
+    and the free / fixed vertex split (§10.3).
+
+    Parameters
+    ----------
+    V : (n, 3) ndarray of float
+    F : (m, 3) ndarray of int
+        Already validated (``check_mesh``).
+    laplacian : {"cotan", "uniform", "intrinsic_delaunay"}
+    boundary : {"fixed", "free"}
+        ``"fixed"`` pins the boundary vertices; unreferenced vertices are always fixed.
+
+    Attributes
+    ----------
+    W : (n, n) csr_matrix
+        :math:`L_w` (cotangent or uniform weights).
+    m : (n,) ndarray
+        Vertex masses (1 on unreferenced vertices).
+    fixed, used : (n,) bool
+    free : (k,) int64
+        The vertices that move.
+
+    Shared with the chapter 10 widget (``geomlab.widgets.smoothing_widget``), which caches one
+    per weight type.
+    """
 
     def __init__(self, V, F, laplacian, boundary):
         as_choice(laplacian, _LAPLACIANS, name="laplacian")
@@ -130,6 +154,22 @@ class _Operator:
                 self._Wff = self.W[self.free][:, self.free].tocsr()
         return self._Wff
 
+    def lambda_max(self) -> float:
+        r"""Largest eigenvalue :math:`\lambda_{\max}` of :math:`-M^{-1}L_w` on the free vertices (§10.4.1).
+
+        The explicit schemes are stable for steps up to :math:`2/\lambda_{\max}`
+        (:func:`explicit_step_limit`); ``1e-300`` when nothing is free.
+        """
+        free = self.free
+        if free.size == 0:
+            return 1e-300
+        s = 1.0 / np.sqrt(self.m[free])
+        S = (sp.diags(s) @ (-self.Wff) @ sp.diags(s)).tocsr()
+        if free.size < 200:
+            return float(np.linalg.eigvalsh(S.toarray())[-1])
+        return float(spla.eigsh(S, k=1, which="LA", tol=1e-6, v0=np.ones(free.size),
+                                return_eigenvectors=False)[0])
+
     def apply_L(self, X):
         """``M^{-1} L_w X`` with rows of fixed vertices set to zero."""
         Y = (self.W @ X) / self.m[:, None]
@@ -142,11 +182,13 @@ def _validate_mesh(V, F):
     return V, F
 
 
-def _diverged(X, scale):
+def diverged(X, scale) -> bool:
+    """True when ``X`` has NaN/inf or a coordinate beyond ``BLOWUP * scale`` (an explicit scheme blew up)."""
     return not np.all(np.isfinite(X)) or np.abs(X).max() > BLOWUP * scale
 
 
-def _mesh_scale(V):
+def mesh_scale(V) -> float:
+    """The size :func:`diverged` compares with: the larger of the bounding-box extent and max |coordinate|."""
     return max(float(np.ptp(V, axis=0).max()), float(np.abs(V).max()), 1e-300)
 
 
@@ -185,20 +227,8 @@ def explicit_step_limit(V, F, *, laplacian: str = "cotan", boundary: str = "fixe
     True
     """
     V, F = _validate_mesh(V, F)
-    op = _Operator(V, F, laplacian, boundary)
-    return 2.0 / _lambda_max(op)
-
-
-def _lambda_max(op):
-    free = op.free
-    if free.size == 0:
-        return 1e-300
-    s = 1.0 / np.sqrt(op.m[free])
-    S = (sp.diags(s) @ (-op.Wff) @ sp.diags(s)).tocsr()
-    if free.size < 200:
-        return float(np.linalg.eigvalsh(S.toarray())[-1])
-    return float(spla.eigsh(S, k=1, which="LA", tol=1e-6, v0=np.ones(free.size),
-                            return_eigenvectors=False)[0])
+    op = SmoothingOperator(V, F, laplacian, boundary)
+    return 2.0 / op.lambda_max()
 
 
 def explicit(V, F, *, step: float, iterations: int, laplacian: str = "cotan",
@@ -244,15 +274,15 @@ def explicit(V, F, *, step: float, iterations: int, laplacian: str = "cotan",
     V, F = _validate_mesh(V, F)
     h = as_positive(step, name="step")
     it = as_nonnegative_int(iterations, name="iterations", maximum=1_000_000)
-    op = _Operator(V, F, laplacian, boundary)
-    scale = _mesh_scale(V)
+    op = SmoothingOperator(V, F, laplacian, boundary)
+    scale = mesh_scale(V)
     X = V.copy()
     for t in range(it):
         if update_operator and t > 0:
-            op = _Operator(X, F, laplacian, boundary)
+            op = SmoothingOperator(X, F, laplacian, boundary)
         X += h * op.apply_L(X)
-        if _diverged(X, scale):
-            lim = 2.0 / _lambda_max(op)
+        if diverged(X, scale):
+            lim = 2.0 / op.lambda_max()
             raise ValueError(f"step: {h:g} made the explicit scheme diverge at iteration {t + 1} "
                              f"(coordinates exceeded {BLOWUP:g} x the mesh size); expected step <= "
                              f"2/lambda_max = {lim:.4g} for this mesh")
@@ -313,14 +343,14 @@ def taubin(V, F, *, lam: float = 0.5, mu: float = -0.53, iterations: int = 10,
         raise ValueError(f"mu: got {mu}; expected mu < -lam = {-lam} (0 < lam < -mu inflates "
                          "back what lam shrinks)")
     it = as_nonnegative_int(iterations, name="iterations", maximum=1_000_000)
-    op = _Operator(V, F, laplacian, boundary)
-    scale = _mesh_scale(V)
+    op = SmoothingOperator(V, F, laplacian, boundary)
+    scale = mesh_scale(V)
     X = V.copy()
     for t in range(it):
         X += lam * op.apply_L(X)
         X += mu * op.apply_L(X)
-        if _diverged(X, scale):
-            lim = 2.0 / _lambda_max(op)
+        if diverged(X, scale):
+            lim = 2.0 / op.lambda_max()
             raise ValueError(f"lam, mu: ({lam:g}, {mu:g}) made Taubin smoothing diverge at iteration "
                              f"{t + 1}; expected lam and |mu| <= 2/lambda_max = {lim:.4g}")
     return X
@@ -370,7 +400,7 @@ class ImplicitSmoother:
         self.dt = as_positive(dt, name="dt")
         as_choice(solver, ("cholesky", "cg"), name="solver")
         self.V, self.F = V, F
-        self.op = _Operator(V, F, laplacian, boundary)
+        self.op = SmoothingOperator(V, F, laplacian, boundary)
         op = self.op
         free = op.free
         fixedi = np.flatnonzero(op.fixed)
@@ -455,7 +485,7 @@ def implicit(V, F, *, dt: float, iterations: int = 1, laplacian: str = "cotan",
         solver = "cg" if (it <= 1 or update_operator) else "cholesky"
     X = V.copy()
     if it == 0:
-        _Operator(V, F, laplacian, boundary)              # validate anyway
+        SmoothingOperator(V, F, laplacian, boundary)              # validate anyway
         return X
     s = ImplicitSmoother(V, F, dt=dt, laplacian=laplacian, boundary=boundary, solver=solver)
     for t in range(it):
@@ -508,7 +538,7 @@ class SpectralBasis:
 
     def __init__(self, V, F, k_max: int, *, laplacian: str = "cotan"):
         V, F = _validate_mesh(V, F)
-        op = _Operator(V, F, laplacian, "free")
+        op = SmoothingOperator(V, F, laplacian, "free")
         used = op.used
         self._keep = None if used.all() else np.flatnonzero(used)
         n = int(used.sum())
@@ -643,7 +673,7 @@ class OptimizationSmoother:
         V, F = _validate_mesh(V, F)
         self.order = as_nonnegative_int(order, name="order", minimum=1, maximum=2)
         self.V, self.F = V, F
-        self.op = _Operator(V, F, laplacian, boundary)
+        self.op = SmoothingOperator(V, F, laplacian, boundary)
         K = _energy_matrix(self.op, self.order)
         free, fixedi = self.op.free, np.flatnonzero(self.op.fixed)
         self._Kff = K[free][:, free].tocsr()
@@ -766,7 +796,7 @@ def fair(V, F, fixed, *, order: int = 2, laplacian: str = "cotan") -> np.ndarray
     V, F = _validate_mesh(V, F)
     order = as_nonnegative_int(order, name="order", minimum=1, maximum=3)
     fixed = as_indices(fixed, V.shape[0], name="fixed")
-    op = _Operator(V, F, laplacian, "free")
+    op = SmoothingOperator(V, F, laplacian, "free")
     mask = op.fixed.copy()                              # unreferenced vertices stay too
     mask[fixed] = True
     free = np.flatnonzero(~mask)

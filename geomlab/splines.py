@@ -85,8 +85,13 @@ def _as_degree(degree, n_ctrl: int | None = None, *, name: str = "degree") -> in
     return p
 
 
-def _as_knots(knots, degree: int, n_ctrl: int, *, name: str = "knots") -> np.ndarray:
-    """Validate a knot vector for ``n_ctrl`` control points of degree ``degree``."""
+def as_knots(knots, degree: int, n_ctrl: int, *, name: str = "knots") -> np.ndarray:
+    """A valid knot vector for ``n_ctrl`` control points of degree ``degree`` (§13.3), as a float array.
+
+    ``n_ctrl + degree + 1`` finite, non-decreasing values with a non-empty domain
+    ``[u_degree, u_n_ctrl]``; otherwise a ValueError naming ``name`` says what is wrong.
+    Used by every B-spline function here and by the chapter 13 widget; not in ``__all__``.
+    """
     U = as_params(knots, name=name)              # real (not bool/complex/str), finite
     if U.ndim != 1:
         raise ValueError(f"{name}: expected a 1-D knot vector, got shape {U.shape}")
@@ -110,7 +115,7 @@ def _as_knots(knots, degree: int, n_ctrl: int, *, name: str = "knots") -> np.nda
 def _as_spline(P, knots, degree, *, name: str = "P"):
     P = as_points(P, name=name)
     p = _as_degree(degree, P.shape[0])
-    U = _as_knots(knots, p, P.shape[0])
+    U = as_knots(knots, p, P.shape[0])
     return P, U, p
 
 
@@ -931,7 +936,7 @@ def bspline_basis(knots, degree, t):
         raise ValueError(f"knots: got {m1} knots for degree {p}; expected at least "
                          f"2 * (degree + 1) = {2 * (p + 1)} knots (n_ctrl = len(knots) - degree - 1 "
                          "must exceed the degree)")
-    U = _as_knots(knots, p, n)
+    U = as_knots(knots, p, n)
     T = np.atleast_1d(_as_params(t, U[p], U[n])).ravel()
     k = _span(U, p, n, T)
     vals = _basis_nonzero(U, p, k, np.broadcast_to(T[:, None], (T.size, max(p, 1))))
@@ -1426,8 +1431,8 @@ def bspline_surface(P, knots_u, knots_v, degree_u, degree_v, u, v):
     P = _as_net(P)
     pu = _as_degree(degree_u, P.shape[0], name="degree_u")
     pv = _as_degree(degree_v, P.shape[1], name="degree_v")
-    Ku = _as_knots(knots_u, pu, P.shape[0], name="knots_u")
-    Kv = _as_knots(knots_v, pv, P.shape[1], name="knots_v")
+    Ku = as_knots(knots_u, pu, P.shape[0], name="knots_u")
+    Kv = as_knots(knots_v, pv, P.shape[1], name="knots_v")
     Nu = bspline_basis(Ku, pu, _as_grid_params(u, Ku[pu], Ku[P.shape[0]], "u"))
     Nv = bspline_basis(Kv, pv, _as_grid_params(v, Kv[pv], Kv[P.shape[1]], "v"))
     return np.einsum("ai,ijd,bj->abd", Nu, P, Nv)

@@ -58,7 +58,7 @@ def test_scan_noise_reduced_measured_against_clean_surface():
 
 def test_explicit_stability_limit():
     h = S.explicit_step_limit(V0, F0)
-    op = S._Operator(V0, F0, "cotan", "fixed")
+    op = S.SmoothingOperator(V0, F0, "cotan", "fixed")
     ev = np.linalg.eigvals(np.diag(1 / op.m) @ (-op.W.toarray()))
     assert h == pytest.approx(2 / ev.real.max(), rel=1e-4)            # dense check of 2/lambda_max
     below = S.explicit(V0, F0, step=0.95 * h, iterations=200)

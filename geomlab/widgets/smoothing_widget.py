@@ -36,9 +36,9 @@ PARAMS = {
 
 def _scan_noise(X):
     """RMS radial distance to the noise-free (star-shaped) scan surface."""
-    from ..meshgen import _scan_radius
+    from ..meshgen import scan_radius
     r = np.linalg.norm(X, axis=1)
-    return float(np.sqrt(np.mean((r - _scan_radius(X / np.where(r > 0, r, 1.0)[:, None])) ** 2)))
+    return float(np.sqrt(np.mean((r - scan_radius(X / np.where(r > 0, r, 1.0)[:, None])) ** 2)))
 
 
 class SmoothingWidget(EventWidget):
@@ -120,13 +120,13 @@ class SmoothingWidget(EventWidget):
     # ----------------------------------------------------------------- cached machinery
     def _op(self, lap):
         if lap not in self._ops:
-            self._ops[lap] = S._Operator(self.V0, self.F, lap, "fixed")
+            self._ops[lap] = S.SmoothingOperator(self.V0, self.F, lap, "fixed")
         return self._ops[lap]
 
     def step_limit(self) -> float:
         """The explicit stability limit :math:`2/\\lambda_{\\max}` for the current weights (cached)."""
         if self.laplacian not in self._limits:
-            self._limits[self.laplacian] = 2.0 / S._lambda_max(self._op(self.laplacian))
+            self._limits[self.laplacian] = 2.0 / self._op(self.laplacian).lambda_max()
         return self._limits[self.laplacian]
 
     def taubin_scale(self) -> float:
@@ -153,7 +153,7 @@ class SmoothingWidget(EventWidget):
         if len(self._iterates) > 12:                  # keep memory bounded
             self._iterates.pop(next(iter(self._iterates)))
         op = self._op(self.laplacian)
-        scale = S._mesh_scale(self.V0)
+        scale = S.mesh_scale(self.V0)
         if self.method == "implicit":
             if (self.laplacian, key[2]) not in self._implicit:
                 self._implicit[(self.laplacian, key[2])] = S.ImplicitSmoother(
@@ -172,7 +172,7 @@ class SmoothingWidget(EventWidget):
         X = seq["X"]
         while len(X) <= n_it and seq["diverged"] is None:
             Y = step(X[-1])
-            if S._diverged(Y, scale):
+            if S.diverged(Y, scale):
                 seq["diverged"] = len(X)
                 break
             X.append(Y)

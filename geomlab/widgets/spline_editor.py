@@ -299,7 +299,7 @@ class SplineEditor(EventWidget):
             if p >= n:
                 raise ValueError(f"degree: got {p} with {n} control points; expected degree <= {n - 1}")
             if self.knot_type == "custom":
-                U = S._as_knots(self._custom_knots, p, n)
+                U = S.as_knots(self._custom_knots, p, n)
             elif self.knot_type == "periodic":
                 U = S.periodic_knots(n, p)
             elif self.knot_type == "uniform":
@@ -535,7 +535,7 @@ class SplineEditor(EventWidget):
         if self.mode != "bspline":
             raise EventRefused("knots: explicit knots are only used in 'bspline' mode")
         try:
-            U = S._as_knots(knots, self.degree, len(self.P))
+            U = S.as_knots(knots, self.degree, len(self.P))
         except (ValueError, TypeError) as exc:
             raise EventRefused(str(exc)) from None
         self._custom_knots = U
