@@ -27,8 +27,9 @@ PY = BIN / ("python.exe" if os.name == "nt" else "python")
 FIRST_NOTEBOOK = "notebooks/00-course-map.ipynb"
 #: what ``lab`` installs: the course with its compiled accelerators (numba, cholespy)
 LAB_EXTRAS = "accel"
-#: what ``test`` installs: + the test tools and references, + JupyterHub and nbgitpuller (tests/test_hub.py)
-TEST_EXTRAS = "test,accel,hub"
+#: what ``test`` installs: + the test tools and references, + JupyterHub and nbgitpuller (tests/test_hub.py),
+#: + nbgrader (tests/test_nbgrader.py)
+TEST_EXTRAS = "test,accel,hub,grading"
 #: the tests run a second time with numba/cholespy hidden (tests/hide_accelerators.py): the fallbacks
 FALLBACK_TESTS = ("tests/test_fallbacks.py", "tests/test_geodesics_heat.py", "tests/test_smoothing.py",
                   "tests/test_geodesics_graphs.py", "tests/test_deformation.py", "tests/test_parametrization.py",

@@ -233,10 +233,11 @@ def grade_submission(sub: Submission, *, cell_timeout: float = 120, notebook_tim
 
 def grade_class(folder, *, jobs: int | None = None, **limits) -> tuple[list[NotebookRun], list[str]]:
     """Grade every submission in ``folder`` (``jobs`` notebooks at a time; default: the CPU count)."""
-    subs, skipped = find_submissions(folder)
-    jobs = jobs or os.cpu_count() or 1
+    if jobs is None:
+        jobs = os.cpu_count() or 1
     if isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 1:
         raise ValueError(f"jobs: expected a positive integer, got {jobs!r}")
+    subs, skipped = find_submissions(folder)
     with ThreadPoolExecutor(max_workers=jobs) as pool:
         runs = list(pool.map(lambda s: grade_submission(s, **limits), subs))
     return runs, skipped

@@ -27,7 +27,7 @@ from ._checker import (Case, CaseOutcome, CheckResult, Exercise, allclose, check
                        sparse_allclose)
 
 __all__ = ["Case", "CaseOutcome", "CheckResult", "Exercise", "allclose", "check_function", "exact", "sparse_allclose",
-           "registry", "chapter_module", "CHAPTERS"]
+           "registry", "chapter_module", "grade", "CHAPTERS"]
 
 CHAPTERS = tuple(range(1, 17))
 
@@ -54,3 +54,16 @@ def registry() -> tuple:
     for chapter in CHAPTERS:
         out.extend(getattr(chapter_module(chapter), "EXERCISES", ()))
     return tuple(out)
+
+
+def grade(chapter: int, name: str, student) -> float:
+    """Points the student's function earns on an exercise, hidden cases included.
+
+    What an autograded cell calls (``geomlab.nbgrader_source``): it prints the
+    verdict and returns the points, which nbgrader takes as partial credit.
+    """
+    mod = chapter_module(chapter)
+    for ex in mod.EXERCISES:
+        if ex.name == name:
+            return ex.grade(student)
+    raise ValueError(f"name: expected one of {[e.name for e in mod.EXERCISES]}, got {name!r}")
