@@ -16,8 +16,10 @@ dependency graph is drawn by :func:`geomlab.viz.course_graph.plot_course_graph`.
 
 **Time estimates** (minutes, per chapter): *reading* = Markdown words / 60 (dense technical text
 with formulas reads at about 50-70 words a minute) + 1 per code cell (run it, look at the result)
-+ 5 per widget (play with it); *exercises* = 15 per exercise.  Rounded to 5 minutes; the stored
-numbers are checked against the formula applied to the current notebooks (within 20 % or 10 min).
++ 5 per widget (play with it); *exercises* = 10 per warm-up + 30 per core exercise (the kinds are
+read from the ``Exercise(...)`` records of ``geomlab/exercises/chNN.py``).  Reading is rounded to 5
+minutes and stored; the stored numbers are checked against the formula applied to the current
+notebooks (within 20 % or 10 min).  Exercise time is computed, never stored.
 """
 from __future__ import annotations
 
@@ -28,7 +30,7 @@ import sys
 from dataclasses import dataclass
 from pathlib import Path
 
-__all__ = ["Chapter", "CHAPTERS", "INDEX", "chapter", "exercises", "layers", "topological_order",
+__all__ = ["Chapter", "CHAPTERS", "INDEX", "chapter", "exercises", "exercise_kinds", "layers", "topological_order",
            "estimate_minutes", "notebook_goals", "goals_markdown", "chapter_table", "prerequisites_markdown",
            "nav_header", "nav_footer", "markdown_links", "link_problems", "generated_cells", "main"]
 
@@ -38,7 +40,8 @@ INDEX_TITLE = "Course map"
 WORDS_PER_MINUTE = 60
 MIN_PER_CODE_CELL = 1
 MIN_PER_WIDGET = 5
-MIN_PER_EXERCISE = 15
+MIN_PER_WARMUP = 10
+MIN_PER_CORE = 30
 
 
 @dataclass(frozen=True)
@@ -51,7 +54,12 @@ class Chapter:
     why: str
     widgets: tuple[str, ...]
     reading: int
-    exercise_time: int
+
+    @property
+    def exercise_time(self) -> int:
+        """Minutes for the chapter's exercises: 10 per warm-up, 30 per core exercise."""
+        kinds = [k for _, k, _ in exercise_kinds(self.number)]
+        return MIN_PER_WARMUP * kinds.count("warm-up") + MIN_PER_CORE * kinds.count("core")
 
     @property
     def link(self) -> str:
@@ -62,57 +70,57 @@ class Chapter:
         return self.reading + self.exercise_time
 
 
-def _c(n, file, title, requires, why, widgets, reading, exercise_time):
-    return Chapter(n, file, title, tuple(requires), why, tuple(widgets), reading, exercise_time)
+def _c(n, file, title, requires, why, widgets, reading):
+    return Chapter(n, file, title, tuple(requires), why, tuple(widgets), reading)
 
 
 #: the chapters; prerequisites justified from the course notes (the ``why``)
 CHAPTERS: tuple[Chapter, ...] = (
     _c(1, "01-shape-representation.ipynb", "Shape representation", (), "none, the starting point", [
-        "implicit_explorer.ImplicitExplorer"], 65, 60),
+        "implicit_explorer.ImplicitExplorer"], 65),
     _c(2, "02-meshes.ipynb", "Geometric meshes", (1,),
        "a mesh is a piecewise-linear surface sampled from the representations of §1", [
-           "halfedge_stepper.HalfEdgeStepper", "editing_playground.EditingPlayground"], 120, 60),
+           "halfedge_stepper.HalfEdgeStepper", "editing_playground.EditingPlayground"], 120),
     _c(3, "03-normal-estimation.ipynb", "Normal estimation", (1,),
        "PCA fits planes to the k-nearest-neighbour / radius neighbourhoods of point sets (§1.1)", [
-           "normal_explorer.NormalExplorer"], 40, 45),
+           "normal_explorer.NormalExplorer"], 40),
     _c(4, "04-surface-reconstruction.ipynb", "Surface reconstruction", (2, 3),
        "the SDF is built from the oriented normals of §3 and its zero set is extracted as a mesh (§2)", [
-           "marching_explorer.MarchingSquaresExplorer"], 65, 45),
+           "marching_explorer.MarchingSquaresExplorer"], 65),
     _c(5, "05-curves.ipynb", "Curves", (1,),
        "arc length, tangent and curvature of the parametric curves of §1.2", [
-           "curve_explorer.CurveExplorer"], 45, 45),
+           "curve_explorer.CurveExplorer"], 45),
     _c(6, "06-discrete-curves.ipynb", "Discrete differential geometry of curves", (5,),
        "discrete tangents, length and turning-angle curvature mirror the smooth ones of §5", [
-           "polygon_editor.PolygonEditor"], 40, 45),
+           "polygon_editor.PolygonEditor"], 40),
     _c(7, "07-surfaces.ipynb", "Smooth surfaces", (5,),
        "normal curvature is the curvature (§5.4) of normal sections of the surface", [
-           "surface_explorer.SurfaceExplorer"], 75, 60),
+           "surface_explorer.SurfaceExplorer"], 75),
     _c(8, "08-discrete-surfaces.ipynb", "Discrete differential geometry of surfaces", (2, 7),
-       "normals, areas and curvatures of §7 computed on the triangle meshes of §2", [], 50, 45),
+       "normals, areas and curvatures of §7 computed on the triangle meshes of §2", [], 50),
     _c(9, "09-functions-on-surfaces.ipynb", "Functions on surfaces and the Laplace–Beltrami operator", (8,),
-       "the cotangent Laplacian uses the angles and the Voronoi / mixed cells of §8", [], 80, 45),
+       "the cotangent Laplacian uses the angles and the Voronoi / mixed cells of §8", [], 80),
     _c(10, "10-smoothing.ipynb", "Smoothing and fairing", (6, 9),
        "diffusion flow with the Laplacian of §9; the curve example (§10.3.1) is the 1D Laplacian of §6", [
-           "smoothing_widget.SmoothingWidget"], 70, 45),
+           "smoothing_widget.SmoothingWidget"], 70),
     _c(11, "11-parametrization.ipynb", "Mesh parametrization", (9,),
        "harmonic / Tutte maps solve Laplace problems with the weights of §9 on a disk-like mesh", [
-           "parametrization_widget.ParametrizationWidget"], 60, 60),
+           "parametrization_widget.ParametrizationWidget"], 60),
     _c(12, "12-deformation.ipynb", "Mesh deformation", (10,),
        "Laplacian editing uses the differential coordinates of §9; multiresolution editing smooths (§10)", [
-           "deformation_widget.DeformationWidget"], 55, 45),
+           "deformation_widget.DeformationWidget"], 55),
     _c(13, "13-splines.ipynb", "Splines", (5,),
        "Bézier and B-spline curves are parametric curves (§5): tangents, continuity", [
-           "spline_editor.SplineEditor"], 85, 60),
+           "spline_editor.SplineEditor"], 85),
     _c(14, "14-geodesics.ipynb", "Geodesics on surfaces", (7, 8),
        "geodesic vs normal curvature (§7.12) and the angle defect / total angle on meshes (§8)", [
-           "trace_widget.TraceWidget"], 60, 60),
+           "trace_widget.TraceWidget"], 60),
     _c(15, "15-computational-geodesics.ipynb", "Computational geodesics", (9, 14),
        "algorithms for the geodesics of §14; the heat method solves with the Laplacian of §9", [
-           "geodesic_widget.GeodesicWidget"], 145, 45),
+           "geodesic_widget.GeodesicWidget"], 145),
     _c(16, "16-vector-graphics.ipynb", "Vector graphics on surfaces", (13, 15),
        "geodesic segments and distances of §15 replace straight lines in the Bézier constructions of §13", [
-           "vector_graphics_widget.VectorGraphicsWidget"], 70, 60),
+           "vector_graphics_widget.VectorGraphicsWidget"], 70),
 )
 
 
@@ -128,7 +136,7 @@ def exercises(n: int) -> list[str]:
 
     Examples
     --------
-    >>> exercises(9)
+    >>> exercises(9)[:3]
     ['check_uniform_laplacian', 'check_cotan_weight', 'check_hat_gradient']
     """
     chapter(n)
@@ -138,6 +146,30 @@ def exercises(n: int) -> list[str]:
         if isinstance(node, ast.Assign) and any(getattr(t, "id", None) == "__all__" for t in node.targets):
             return [name for name in ast.literal_eval(node.value) if name.startswith("check_")]
     return [node.name for node in tree.body if isinstance(node, ast.FunctionDef) and node.name.startswith("check_")]
+
+
+def exercise_kinds(n: int) -> list[tuple[str, str, int]]:
+    """(name, kind, points) of every exercise of chapter ``n``, read from its ``Exercise(...)`` records.
+
+    Examples
+    --------
+    >>> [k for _, k, _ in exercise_kinds(9)].count("core") >= 2
+    True
+    """
+    chapter(n)
+    path = Path(__file__).resolve().parent / "exercises" / f"ch{n:02d}.py"
+    out = []
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Call) and getattr(node.func, "id", None) == "Exercise":
+            kw = {k.arg: k.value for k in node.keywords}
+            try:
+                out.append((node.lineno, ast.literal_eval(kw["name"]), ast.literal_eval(kw["kind"]),
+                            ast.literal_eval(kw["points"])))
+            except (KeyError, ValueError):
+                continue
+    if not out:                                   # a checker module without records: all warm-ups
+        return [(e.removeprefix("check_"), "warm-up", 1) for e in exercises(n)]
+    return [t[1:] for t in sorted(out, key=lambda t: (t[2] != "warm-up", t[0]))]
 
 
 def topological_order(chapters=CHAPTERS) -> list[int]:
@@ -183,13 +215,13 @@ def _src(cell) -> str:
     return "".join(s) if isinstance(s, list) else s
 
 
-def estimate_minutes(path, *, n_exercises: int, n_widgets: int) -> tuple[int, int]:
+def estimate_minutes(path, *, n_warmups: int, n_core: int, n_widgets: int) -> tuple[int, int]:
     """(reading, exercises) minutes of a chapter notebook by the formula of the module docstring."""
     cells = _cells(path)
     words = sum(len(_src(c).split()) for c in cells if c["cell_type"] == "markdown")
     n_code = sum(c["cell_type"] == "code" for c in cells)
     reading = words / WORDS_PER_MINUTE + MIN_PER_CODE_CELL * n_code + MIN_PER_WIDGET * n_widgets
-    return 5 * round(reading / 5), MIN_PER_EXERCISE * n_exercises
+    return 5 * round(reading / 5), MIN_PER_WARMUP * n_warmups + MIN_PER_CORE * n_core
 
 
 def notebook_goals(path) -> str:
@@ -223,7 +255,10 @@ def chapter_table() -> str:
             "|---|---|---|---|---|---|"]
     for c in CHAPTERS:
         needs = ", ".join(str(r) for r in c.requires) or "—"
-        ex = ", ".join(f"`{e.removeprefix('check_')}`" for e in exercises(c.number))
+        kinds = exercise_kinds(c.number)
+        warm = ", ".join(f"`{name}`" for name, k, _ in kinds if k == "warm-up")
+        core = ", ".join(f"**`{name}`** ({p} pt)" for name, k, p in kinds if k == "core")
+        ex = f"{warm}; core: {core}" if core else warm
         rows.append(f"| {c.number} | [{c.title}]({c.file}) | {needs} | {c.reading} + {c.exercise_time} min "
                     f"| {_widget_names(c)} | {ex} |")
     total = sum(c.minutes for c in CHAPTERS)

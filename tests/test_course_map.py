@@ -116,9 +116,12 @@ def test_widgets_agree_with_the_readme_table():
 
 @pytest.mark.parametrize("c", cm.CHAPTERS, ids=lambda c: c.file)
 def test_time_estimates_follow_the_formula(c):
-    reading, ex = cm.estimate_minutes(NB / c.file, n_exercises=len(cm.exercises(c.number)),
+    from geomlab.exercises import chapter_module
+    kinds = [e.kind for e in chapter_module(c.number).EXERCISES]      # the registry, imported
+    assert sorted(k for _, k, _ in cm.exercise_kinds(c.number)) == sorted(kinds)   # = what the AST reads
+    reading, ex = cm.estimate_minutes(NB / c.file, n_warmups=kinds.count("warm-up"), n_core=kinds.count("core"),
                                       n_widgets=len(c.widgets))
-    assert ex == c.exercise_time
+    assert ex == c.exercise_time == 10 * kinds.count("warm-up") + 30 * kinds.count("core")
     assert abs(reading - c.reading) <= max(10, 0.2 * reading), (c.file, reading, c.reading)
 
 
@@ -138,6 +141,8 @@ def test_index_is_the_first_notebook_and_the_table_lists_every_chapter():
         assert f"]({c.file})" in table
         for e in cm.exercises(c.number):
             assert f"`{e.removeprefix('check_')}`" in table
+        for name, kind, points in cm.exercise_kinds(c.number):
+            assert (f"**`{name}`** ({points} pt)" if kind == "core" else f"`{name}`") in table
 
 
 def test_write_inserts_missing_navigation(tmp_path):
