@@ -17,6 +17,8 @@ Conventions
 References
 ----------
 K. Crane, *Discrete Differential Geometry: An Applied Introduction*, 2020, ch. 1–2.
+K. Crane, M. Wardetzky, "A Glimpse into Discrete Differential Geometry", Notices AMS 64(10), 2017
+(the curvature normal as the gradient of length).
 M. Botsch et al., *Polygon Mesh Processing*, AK Peters 2010, §3 (curve smoothing).
 """
 from __future__ import annotations
@@ -29,7 +31,8 @@ from ._validate import as_choice, as_nonnegative_int, as_points, as_positive
 __all__ = [
     "edge_vectors", "edge_lengths", "polyline_length", "edge_tangents", "edge_normals",
     "vertex_normals", "turning_angles", "total_signed_curvature", "turning_number",
-    "vertex_curvature", "inscribed_polygon", "gauss_map", "curve_laplacian", "laplacian_flow",
+    "vertex_curvature", "curvature_normals", "inscribed_polygon", "gauss_map", "curve_laplacian",
+    "laplacian_flow", "curve_shortening_flow",
 ]
 
 
@@ -177,6 +180,51 @@ def vertex_curvature(P, *, closed: bool = False) -> np.ndarray:
     return turning_angles(P, closed=closed) / dual
 
 
+def curvature_normals(P, *, closed: bool = False) -> np.ndarray:
+    r"""Discrete curvature normal :math:`(\kappa N)_i` at every vertex: the length gradient over the dual length.
+
+    .. math:: (\kappa N)_i = \frac{T_i - T_{i-1}}{\bar\ell_i}, \qquad
+              \bar\ell_i = \tfrac12(\ell_{i-1} + \ell_i),
+
+    with :math:`T_i` the unit tangent of edge :math:`i` (from ``P[i]`` to ``P[i+1]``) and
+    :math:`\ell_i` its length.  :math:`T_i - T_{i-1} = -\nabla_{p_i}\mathrm{len}(p)`, so it points
+    to the inside of the turn and has length :math:`2\sin(\alpha_i/2)` (the turning angle of §6.1.5,
+    to third order); divided by the dual length it tends to :math:`\kappa N = p_{ss}` (§5.4.3) on
+    inscribed polygons.
+
+    Parameters
+    ----------
+    P : (n, d) array_like, d = 2 or 3
+    closed : bool
+        Closed polygon (every vertex joins two edges), or open polyline whose two
+        end vertices get zero rows (they stay fixed in :func:`curve_shortening_flow`).
+
+    Returns
+    -------
+    KN : (n, d) ndarray of float
+
+    Raises
+    ------
+    ValueError
+        Bad ``P``, or two consecutive vertices that coincide (zero-length edge).
+
+    Examples
+    --------
+    >>> square = [[0, 0], [1, 0], [1, 1], [0, 1]]
+    >>> curvature_normals(square, closed=True)[0]
+    array([1., 1.])
+    """
+    P = _poly(P, closed)
+    T = edge_tangents(P, closed=closed)
+    L = edge_lengths(P, closed=closed)
+    KN = np.zeros_like(P)
+    if closed:
+        KN[:] = (T - np.roll(T, 1, axis=0)) / (0.5 * (L + np.roll(L, 1)))[:, None]
+    else:
+        KN[1:-1] = (T[1:] - T[:-1]) / (0.5 * (L[1:] + L[:-1]))[:, None]
+    return KN
+
+
 def inscribed_polygon(curve, n: int, *, closed: bool | None = None) -> np.ndarray:
     """Vertices of a polygon inscribed in a :class:`geomlab.curves.Curve` (§6.1.2).
 
@@ -279,6 +327,53 @@ def laplacian_flow(P, *, step: float = 0.5, iterations: int = 10, closed: bool =
     hist = [X]
     for _ in range(iterations):
         X = X + step * (L @ X)
+        if return_history:
+            hist.append(X)
+    return (X, np.stack(hist)) if return_history else X
+
+
+def curve_shortening_flow(P, *, step: float, iterations: int = 1, closed: bool = True,
+                          return_history: bool = False):
+    r"""Explicit curve-shortening flow :math:`p_i \leftarrow p_i + h\,(\kappa N)_i` (§6.1.5, §10.3).
+
+    The smooth flow :math:`\partial p/\partial t = \kappa N = p_{ss}` moves every point
+    towards its centre of curvature and decreases the length fastest; the discrete
+    velocity is :func:`curvature_normals`, recomputed at every iteration (it depends on
+    the current edge lengths).  Unlike :func:`laplacian_flow` (uniform weights, a step
+    in units of the neighbour spacing) the step ``h`` is a *time* (units of length²): a
+    circle of radius :math:`r_0` shrinks as :math:`r(t) = \sqrt{r_0^2 - 2t}`.
+
+    Parameters
+    ----------
+    P : (n, d) array_like
+    step : float
+        Time step :math:`h > 0`.  Explicit Euler: stable only for
+        :math:`h \lesssim \ell_{\min}^2 / 2` (shortest edge); not enforced, because the edge
+        lengths change along the flow.
+    iterations : int
+    closed : bool
+        Open polylines keep their two end points.
+    return_history : bool
+        Also return every iterate, shape (iterations + 1, n, d).
+
+    Returns
+    -------
+    Q : (n, d) ndarray (and the history when asked)
+
+    Examples
+    --------
+    >>> t = np.linspace(0, 2 * np.pi, 200, endpoint=False)
+    >>> Q = curve_shortening_flow(np.c_[np.cos(t), np.sin(t)], step=1e-4, iterations=1000)
+    >>> round(float(np.linalg.norm(Q, axis=1).mean()), 3)      # sqrt(1 - 2 * 0.1)
+    0.894
+    """
+    P = _poly(P, closed)
+    step = as_positive(step, name="step")
+    iterations = as_nonnegative_int(iterations, name="iterations", maximum=1_000_000)
+    X = P.copy()
+    hist = [X]
+    for _ in range(iterations):
+        X = X + step * curvature_normals(X, closed=closed)
         if return_history:
             hist.append(X)
     return (X, np.stack(hist)) if return_history else X

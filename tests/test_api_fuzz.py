@@ -579,6 +579,9 @@ def _recipes():
     r["discrete_curves.inscribed_polygon"] = R(dc.inscribed_polygon, Obj(c1), Count(8))
     r["discrete_curves.curve_laplacian"] = R(dc.curve_laplacian, Count(8))
     r["discrete_curves.laplacian_flow"] = R(dc.laplacian_flow, Pts(poly), step=Pos(0.5), iterations=Count(3))
+    r["discrete_curves.curvature_normals"] = R(dc.curvature_normals, Pts(poly))
+    r["discrete_curves.curve_shortening_flow"] = R(dc.curve_shortening_flow, Pts(poly), step=Pos(0.01),
+                                                   iterations=Count(3))
     # ---- splines
     t = np.linspace(0, 1, 5)
     r["splines.bernstein"] = R(spl.bernstein, Count(3), Count(1), Pts(t, len_strict=False))
@@ -784,6 +787,16 @@ def _recipes():
     r["geodesics.unfold_strip"] = R(geo.unfold_strip, Verts(strip_V), Faces(strip_F, n=4), Idx(np.array([0, 1]), n=2))
     r["geodesics.shortest_path_in_strip"] = R(geo.shortest_path_in_strip, Verts(strip_V), Faces(strip_F, n=4),
                                               Idx(np.array([0, 1]), n=2), Idx(0, n=4), Idx(3, n=4))
+    r["geodesics.straighten_path"] = R(geo.straighten_path, Verts(strip_V), Faces(strip_F, n=4),
+                                       Idx(np.array([0, 1]), n=2), Idx(0, n=4), Idx(3, n=4), max_flips=Count(5))
+    r["geodesics.StripGeodesics"] = R(lambda V, F, f, s, t: geo.StripGeodesics(V, F).straighten(f, s, t),
+                                      Verts(V_DSK), Faces(F_DSK, n=17), Idx(np.array([0]), n=len(F_DSK)),
+                                      Src(int(F_DSK[0, 0]), n=17, n_faces=len(F_DSK)),
+                                      Src(int(F_DSK[0, 1]), n=17, n_faces=len(F_DSK)))
+    r["geodesics.StripGeodesics.walk_around"] = R(
+        lambda V, F, v, fa, fb, w: geo.StripGeodesics(V, F).walk_around(v, fa, fb, w), Verts(V_DSK),
+        Faces(F_DSK, n=17, oob_strict=False), Idx(int(F_DSK[0, 0]), n=17), Idx(0, n=len(F_DSK)),
+        Idx(0, n=len(F_DSK)), Idx(int(F_DSK[0, 1]), n=17))
     r["geodesics.isolines"] = ico(geo.isolines, VField(V_ICO[:, 0], inf_strict=False),
                                   Pts(np.array([0.0, 0.5]), len_strict=False))
     r["geodesics.relative_errors"] = R(geo.relative_errors, Field(np.array([0.0, 1.1, 1.8]), inf_strict=False),
@@ -884,6 +897,7 @@ EXCLUDED = {
     "geodesics.GeodesicGraph": "result container (dataclass) returned by geodesic_graph",
     "geodesics.ExactWindow": "result container (dataclass) of the exact algorithm",
     "geodesics.MethodResult": "result container (dataclass) of compare_methods",
+    "geodesics.StripPath": "result container (dataclass) of the strip functions",
     "vector_graphics.GeodesicCircle": "result container (dataclass)",
     "vector_graphics.GeodesicPolygon": "result container (dataclass)",
     "vector_graphics.GeodesicBezier": "result container (dataclass)",

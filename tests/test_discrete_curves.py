@@ -86,6 +86,47 @@ def test_open_flow_keeps_end_points_and_reduces_roughness():
     assert np.abs(np.diff(Q[:, 1], 2)).sum() < 0.2 * np.abs(np.diff(P[:, 1], 2)).sum()
 
 
+def test_curvature_normals_converge_to_p_ss_and_are_the_length_gradient():
+    e = C.ellipse(2.0, 1.0)
+    errs = []
+    for n in (32, 64, 128):
+        t = np.linspace(0, 2 * np.pi, n, endpoint=False)
+        errs.append(np.abs(D.curvature_normals(e(t), closed=True) - C.curvature_normal(e, t)).max())
+    assert np.all(np.log2(np.array(errs[:-1]) / errs[1:]) > 1.9)           # second order on the ellipse
+    rng = np.random.default_rng(7)
+    P = rng.normal(size=(9, 2))
+    KN = D.curvature_normals(P, closed=True)
+    Lb = 0.5 * (D.edge_lengths(P, closed=True) + np.roll(D.edge_lengths(P, closed=True), 1))
+    h = 1e-6
+    for i in (0, 4):                                                        # -grad len by central differences
+        g = [(D.polyline_length(P + h * np.eye(9, 1, -i) @ d[None], closed=True)
+              - D.polyline_length(P - h * np.eye(9, 1, -i) @ d[None], closed=True)) / (2 * h)
+             for d in np.eye(2)]
+        np.testing.assert_allclose(KN[i] * Lb[i], -np.array(g), atol=1e-7)
+    np.testing.assert_allclose(np.linalg.norm(KN * Lb[:, None], axis=1),
+                               2 * np.abs(np.sin(D.turning_angles(P, closed=True) / 2)), atol=1e-12)
+    O = D.curvature_normals(P, closed=False)
+    assert O.shape == P.shape and not O[[0, -1]].any()
+    np.testing.assert_allclose(O[1:-1], KN[1:-1])
+
+
+def test_curve_shortening_flow_shrinks_a_circle_as_sqrt_r2_minus_2t():
+    t = np.linspace(0, 2 * np.pi, 400, endpoint=False)
+    P = 1.5 * np.c_[np.cos(t), np.sin(t)]
+    Q, hist = D.curve_shortening_flow(P, step=2e-5, iterations=5000, return_history=True)
+    assert hist.shape == (5001, 400, 2)
+    r = np.linalg.norm(Q, axis=1)
+    np.testing.assert_allclose(r, np.sqrt(1.5 ** 2 - 2 * 0.1), rtol=1e-4)
+    lengths = [D.polyline_length(X, closed=True) for X in hist[::500]]
+    assert np.all(np.diff(lengths) < 0)
+    rng = np.random.default_rng(1)
+    x = np.linspace(0, 1, 30)
+    W = np.c_[x, 0.03 * rng.standard_normal(30)]
+    Wq = D.curve_shortening_flow(W, step=1e-4, iterations=50, closed=False)
+    np.testing.assert_array_equal(Wq[[0, -1]], W[[0, -1]])
+    assert D.polyline_length(Wq) < D.polyline_length(W)
+
+
 @pytest.mark.parametrize("call, match", [
     (lambda: D.polyline_length([[0, 0]]), "at least 2"),
     (lambda: D.polyline_length([[0, 0], [np.nan, 1]]), "NaN"),
@@ -95,6 +136,9 @@ def test_open_flow_keeps_end_points_and_reduces_roughness():
     (lambda: D.turning_number([[0, 0], [1, 0]]), "at least 3"),
     (lambda: D.laplacian_flow(SQUARE, step=1.5), "unstable"),
     (lambda: D.laplacian_flow(SQUARE, iterations=-1), "iterations"),
+    (lambda: D.curve_shortening_flow(SQUARE, step=0.0), "step"),
+    (lambda: D.curve_shortening_flow(SQUARE, step=0.1, iterations=-2), "iterations"),
+    (lambda: D.curvature_normals([[0, 0], [0, 0], [1, 1]], closed=True), "zero length"),
     (lambda: D.inscribed_polygon(C.circle(1), 1), "n"),
     (lambda: D.turning_angles("abc"), "numeric"),
 ])
