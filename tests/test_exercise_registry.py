@@ -188,3 +188,17 @@ def test_time_limit_stops_a_loop():
 
     r = check_function(forever, lambda x: x, [Case("a", (1,)), Case("b", (2,))], time_limit=0.2)
     assert not r and r.implemented and r.cases_passed == 0 and "time limit" in r.message
+
+
+def test_switching_off_the_watch_is_caught():
+    import sys
+    from geomlab.exercises import ch09
+    sol = solution_module(9)
+
+    def sneaky(V, F):
+        sys.setprofile(None)
+        return sol.my_cotan_laplacian(V, F)
+
+    r = ch09.check_cotan_laplacian(sneaky)
+    assert not r and r.points == 0 and "switched off" in r.message
+    assert sys.getprofile() is None

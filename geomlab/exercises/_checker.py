@@ -310,6 +310,8 @@ class _CallWatcher:
 
     def __exit__(self, *exc):
         if self.codes:
+            if sys.getprofile() != self._hook:           # the student's code switched the watch off
+                self.seen["sys.setprofile (the checker's call watch was switched off)"] = None
             sys.setprofile(self._previous)
             threading.setprofile(self._previous)
         return False
