@@ -387,7 +387,7 @@ def test_exercise_checkers_both_ways():
         "check_spherical_excess": lambda a, b, c: 0.0,
         "check_midpoint_split": lambda P: (P, P),
     }
-    for name in ch16.__all__:
+    for name in good:                   # the warm-ups (the core exercises: tests/test_exercises_ch16.py)
         check = getattr(ch16, name)
         assert bool(check(good[name])), name
         r = check(bad[name])
