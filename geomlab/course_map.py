@@ -114,7 +114,7 @@ CHAPTERS: tuple[Chapter, ...] = (
            "spline_editor.SplineEditor"], 85),
     _c(14, "14-geodesics.ipynb", "Geodesics on surfaces", (7, 8),
        "geodesic vs normal curvature (§7.12) and the angle defect / total angle on meshes (§8)", [
-           "trace_widget.TraceWidget"], 60),
+           "trace_widget.TraceWidget"], 80),
     _c(15, "15-computational-geodesics.ipynb", "Computational geodesics", (9, 14),
        "algorithms for the geodesics of §14; the heat method solves with the Laplacian of §9", [
            "geodesic_widget.GeodesicWidget"], 145),
