@@ -78,13 +78,14 @@ def test_heat_method_on_a_sphere():
 
 @pytest.mark.parametrize("search", ["dijkstra", "slf_lll"])
 def test_graph_search_at_the_compiled_size(search):
-    V, F = meshgen.icosphere(6)                                 # 40 962 nodes >= COMPILED_MIN_NODES
+    V, F = meshgen.icosphere(6)                                 # 40 962 nodes
     M = graphs.geodesic_graph(V, F).graph
     N = M.shape[0]
-    assert N >= graphs.COMPILED_MIN_NODES
     pure = ("heap", "frontier") if search == "dijkstra" else ("deque", "batch")
     chosen = graphs._pick_method("auto", pure, N)
     assert chosen == (pure[1] if HIDDEN else "compiled")
+    # with numba the kernels are compiled at every size (cached on disk), without it heap/deque on small graphs
+    assert graphs._pick_method("auto", pure, 10) == (pure[0] if HIDDEN else "compiled")
     if HIDDEN:
         with pytest.raises(ValueError, match="numba"):
             graphs._pick_method("compiled", pure, N)

@@ -211,3 +211,55 @@ def test_sources_on_edges_and_dual_sinks():
     nodes, dists = graph_sources(geodesic_graph(V, F), MeshPoint(0, (0.5, 0.5, 0.0)))
     assert len(nodes) == 4                             # both faces of the edge
     np.testing.assert_allclose(np.sort(dists)[:2], np.linalg.norm(V[F[0, 0]] - V[F[0, 1]]) / 2)
+
+
+@pytest.mark.skipif(not HAVE_NUMBA, reason="numba not installed")
+@pytest.mark.parametrize("mesh", ["bumpy", "nonmanifold", "unreferenced", "fan"])
+def test_compiled_edge_graph_is_the_numpy_one(monkeypatch, bumpy, mesh):
+    """The compiled edge-CSR builder gives the sorted-key one's matrix bit for bit (and scipy's edges)."""
+    if mesh == "bumpy":
+        V, F = bumpy
+    elif mesh == "nonmanifold":
+        V, F = defect_nonmanifold_edge()
+    elif mesh == "unreferenced":
+        V, F = icosphere(1)
+        V, F = np.vstack([V, [[5.0, 5, 5]]]), F                  # a vertex no face uses: an empty row
+    else:                                                      # one vertex of degree 80 (np.sort branch)
+        t = np.linspace(0, 2 * np.pi, 81)[:-1]
+        V = np.vstack([[0, 0, 0], np.column_stack([np.cos(t), np.sin(t), np.zeros(80)])])
+        F = np.column_stack([np.zeros(80, int), 1 + np.arange(80), 1 + (np.arange(80) + 1) % 80])
+    A = geodesic_graph(V, F).graph
+    monkeypatch.setattr(graphs_module, "_numba_available", lambda: False)
+    B = geodesic_graph(V, F).graph
+    for x, y in [(A.indptr, B.indptr), (A.indices, B.indices), (A.data, B.data)]:
+        assert np.array_equal(x, y)
+    assert A.has_sorted_indices and (A != A.T).nnz == 0
+    E = np.unique(np.sort(np.vstack([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1), axis=0)
+    assert A.nnz == 2 * len(E)
+    np.testing.assert_array_equal(A[E[:, 0], E[:, 1]].A1, np.linalg.norm(V[E[:, 0]] - V[E[:, 1]], axis=1))
+
+
+def test_one_shot_validates_once(monkeypatch):
+    """dijkstra(V, F, s) checks the mesh once; the graph it builds is not checked again."""
+    import geomlab.geodesics.graphs as g
+    calls = {"mesh": 0, "graph": 0}
+    check_mesh, check_graph = g.check_mesh, g._check_graph
+
+    def counting_mesh(*a, **k):
+        calls["mesh"] += 1
+        return check_mesh(*a, **k)
+
+    def counting_graph(*a, **k):
+        calls["graph"] += 1
+        return check_graph(*a, **k)
+    monkeypatch.setattr(g, "check_mesh", counting_mesh)
+    monkeypatch.setattr(g, "_check_graph", counting_graph)
+    V, F = icosphere(2)
+    d = dijkstra(V, F, [0, 7])
+    assert calls == {"mesh": 1, "graph": 0}
+    np.testing.assert_allclose(d, scipy_dijkstra(geodesic_graph(V, F).graph, indices=[0, 7], min_only=True),
+                               atol=1e-12)
+    with pytest.raises(ValueError, match="out of range"):
+        dijkstra(V, F, len(V))
+    with pytest.raises(ValueError, match="not referenced"):
+        dijkstra(np.vstack([V, [[2.0, 0, 0]]]), F, len(V))

@@ -28,6 +28,7 @@ segments.  Unreachable nodes get ``inf`` (never NaN).
 from __future__ import annotations
 
 import heapq
+import numbers
 from collections import deque
 from dataclasses import dataclass
 
@@ -41,7 +42,7 @@ from ._support import edge_incidence, face_pairs
 __all__ = [
     "GRAPH_KINDS", "GeodesicGraph", "geodesic_graph", "graph_sources",
     "graph_relaxation", "dijkstra_graph", "slf_lll_graph", "shortest_path",
-    "dijkstra", "slf_lll", "relaxation", "COMPILED_MIN_NODES",
+    "dijkstra", "slf_lll", "relaxation",
 ]
 
 GRAPH_KINDS = ("edges", "dual", "primal_dual", "steiner")
@@ -96,11 +97,86 @@ class GeodesicGraph:
         return self.graph.nnz
 
 
+def _edge_csr(V, F):
+    """The edge graph's CSR matrix ``|V[i] - V[j]|`` (symmetric, sorted rows, no duplicates).
+
+    With numba: :func:`_edge_csr_kernel` (bucket the half-edges by vertex, sort and deduplicate
+    each row).  Without: one sort of the keys ``i * n + j`` of the half-edges taken both ways,
+    which are then the arcs in CSR (row-major) order.  The same matrix either way, bit for bit
+    (``|V[i] - V[j]|`` summed in the same order; it is also ``|V[j] - V[i]|``).
+    """
+    n = V.shape[0]
+    if _numba_available():
+        indptr = np.empty(n + 1, dtype=np.int64)
+        nbr = np.empty(6 * F.shape[0], dtype=np.int64)
+        w = np.empty(6 * F.shape[0])
+        nnz = _compiled(_edge_csr_kernel)(V, F, indptr, nbr, w)
+        return sp.csr_matrix((w[:nnz], nbr[:nnz], indptr), shape=(n, n))
+    a, b = F.ravel(), F[:, [1, 2, 0]].ravel()
+    key = np.sort(np.concatenate([a * n + b, b * n + a]))
+    key = key[np.concatenate([[True], key[1:] != key[:-1]])]      # np.unique, 10x faster (numpy 2.4)
+    i = key // n
+    j = key - i * n
+    w = np.linalg.norm(V[i] - V[j], axis=1)
+    indptr = np.searchsorted(i, np.arange(n + 1))
+    return sp.csr_matrix((w, j, indptr), shape=(n, n))
+
+
+def _edge_csr_kernel(V, F, indptr, nbr, w):
+    """Edge graph CSR in place (``indptr`` (n+1,), ``nbr``/``w`` (6m,)); returns the number of arcs.
+
+    Plain Python for numba: the two half-edges of every face side go to the buckets of their
+    ends, each bucket is sorted (insertion sort; ``np.sort`` for a long one) and its repeats
+    dropped, the rows are packed to the front and ``w = sqrt(dx*dx + dy*dy + dz*dz)``.
+    """
+    n, m = V.shape[0], F.shape[0]
+    start = np.zeros(n + 1, dtype=np.int64)
+    for f in range(m):
+        for k in range(3):
+            start[F[f, k] + 1] += 2                   # each corner ends two sides of its face
+    for v in range(n):
+        start[v + 1] += start[v]
+    fill = start[:n].copy()
+    for f in range(m):
+        for k in range(3):
+            a, b = F[f, k], F[f, (k + 1) % 3]
+            nbr[fill[a]] = b
+            fill[a] += 1
+            nbr[fill[b]] = a
+            fill[b] += 1
+    out = 0
+    for v in range(n):
+        lo, hi = start[v], start[v + 1]
+        if hi - lo > 32:
+            nbr[lo:hi] = np.sort(nbr[lo:hi])
+        else:
+            for t in range(lo + 1, hi):
+                x = nbr[t]
+                u = t - 1
+                while u >= lo and nbr[u] > x:
+                    nbr[u + 1] = nbr[u]
+                    u -= 1
+                nbr[u + 1] = x
+        indptr[v] = out
+        for t in range(lo, hi):
+            x = nbr[t]
+            if out == indptr[v] or nbr[out - 1] != x:
+                nbr[out] = x
+                dx, dy, dz = V[v, 0] - V[x, 0], V[v, 1] - V[x, 1], V[v, 2] - V[x, 2]
+                w[out] = np.sqrt(dx * dx + dy * dy + dz * dz)
+                out += 1
+    indptr[n] = out
+    return out
+
+
 def _csr(i, j, w, N, *, symmetric=True):
     if symmetric:
         i, j, w = np.concatenate([i, j]), np.concatenate([j, i]), np.concatenate([w, w])
     key = i.astype(np.int64) * N + j
-    key, first = np.unique(key, return_index=True)          # drop duplicate arcs
+    order = np.argsort(key, kind="stable")                  # drop duplicate arcs (keep the first)
+    key = key[order]
+    new = np.concatenate([[True], key[1:] != key[:-1]])
+    key, first = key[new], order[new]
     return sp.csr_matrix((w[first], (key // N, key % N)), shape=(N, N))
 
 
@@ -183,10 +259,9 @@ def geodesic_graph(V, F, kind: str = "edges", *, steiner_points: int = 2) -> Geo
     as_choice(kind, GRAPH_KINDS, name="kind")
     k = as_nonnegative_int(steiner_points, name="steiner_points", maximum=64)
     n, m = V.shape[0], F.shape[0]
-    E, fe, count, efaces, estart = edge_incidence(F, n)
     if kind == "edges" or (kind == "steiner" and k == 0):
-        w = np.linalg.norm(V[E[:, 0]] - V[E[:, 1]], axis=1)
-        return GeodesicGraph(kind, _csr(E[:, 0], E[:, 1], w, n), V, np.arange(n), F.copy(), V, F)
+        return GeodesicGraph(kind, _edge_csr(V, F), V, np.arange(n), F.copy(), V, F)
+    E, fe, count, efaces, estart = edge_incidence(F, n)
     if kind == "dual":
         C = V[F].mean(axis=1)
         _, f, g = face_pairs(count, efaces, estart)
@@ -240,12 +315,14 @@ def geodesic_graph(V, F, kind: str = "edges", *, steiner_points: int = 2) -> Geo
 
 
 def _as_graph(V, F, graph, steiner_points):
+    """``(GeodesicGraph, its checked CSR matrix)``: built here (valid by construction) or passed in (checked)."""
     if isinstance(graph, GeodesicGraph):
         V, F = check_mesh(V, F)
         if graph.V.shape != V.shape or graph.F.shape != F.shape:
             raise ValueError("graph: was built on a different mesh; expected a GeodesicGraph of (V, F)")
-        return graph
-    return geodesic_graph(V, F, graph, steiner_points=steiner_points)
+        return graph, _check_matrix(graph.graph)
+    G = geodesic_graph(V, F, graph, steiner_points=steiner_points)
+    return G, G.graph
 
 
 def graph_sources(G: GeodesicGraph, sources):
@@ -273,10 +350,24 @@ def graph_sources(G: GeodesicGraph, sources):
     """
     if not isinstance(G, GeodesicGraph):
         raise TypeError(f"G: expected a GeodesicGraph (from geodesic_graph), got {type(G).__name__}")
-    V, F = G.V, G.F
-    faces, bary = as_mesh_points(sources, V, F)
+    V, F = G.V, G.F                                 # checked when G was built
+    vertices = _vertex_sources(sources, V.shape[0])
+    if vertices is None:
+        faces, bary = as_mesh_points(sources, V, F)
+    else:                                           # plain vertex indices: no mesh points needed
+        faces, bary = np.full(vertices.size, -1), np.zeros((vertices.size, 3))
     nodes, dists = [], []
-    for f, b in zip(faces, bary):
+    for k, (f, b) in enumerate(zip(faces, bary)):
+        if f < 0:
+            v = vertices[k]
+            p = V[v]
+            fs = np.flatnonzero(np.any(F == v, axis=1))
+            if fs.size == 0:
+                raise ValueError(f"sources: vertex {v} is not referenced by any face")
+            nd = np.unique(G.face_nodes[fs].ravel())
+            nodes.append(nd)
+            dists.append(np.linalg.norm(G.positions[nd] - p, axis=1))
+            continue
         p = b @ V[F[f]]
         support = np.flatnonzero(b > 1e-12)
         if support.size == 1:                       # a vertex: every incident face
@@ -292,14 +383,36 @@ def graph_sources(G: GeodesicGraph, sources):
     return np.concatenate(nodes), np.concatenate(dists)
 
 
-def _check_graph(G, source_nodes, source_dists):
-    if isinstance(G, GeodesicGraph):
-        G = G.graph
+def _vertex_sources(sources, n):
+    """``sources`` as checked vertex indices (k,) if it is an int or a sequence/array of ints, else None."""
+    def is_int(x):
+        return isinstance(x, (numbers.Integral, np.integer)) and not isinstance(x, (bool, np.bool_))
+    if is_int(sources):
+        sources = [sources]
+    elif isinstance(sources, np.ndarray) and sources.dtype.kind in "iu" and sources.size:
+        sources = sources.ravel()
+    elif not (isinstance(sources, (list, tuple)) and sources and all(is_int(s) for s in sources)):
+        return None
+    try:
+        idx = np.asarray(sources, dtype=np.int64)
+    except OverflowError:
+        return None                                  # as_mesh_points words the refusal
+    return as_indices(idx, n, name="sources")
+
+
+def _check_matrix(G):
+    """A square sparse matrix of finite non-negative arc lengths, as CSR float64."""
     if not sp.issparse(G) or G.ndim != 2 or G.shape[0] != G.shape[1]:
         raise ValueError(f"G: expected a square scipy.sparse matrix of arc lengths, got {type(G).__name__}")
     G = sp.csr_matrix(G, dtype=np.float64)
     if G.nnz and (not np.all(np.isfinite(G.data)) or G.data.min() < 0):
         raise ValueError("G: arc lengths must be finite and non-negative")
+    return G
+
+
+def _check_graph(G, source_nodes, source_dists):
+    """The checks of the public ``*_graph`` searches: ``(CSR float64, sources (s,) int64, dists (s,))``."""
+    G = _check_matrix(G.graph if isinstance(G, GeodesicGraph) else G)
     N = G.shape[0]
     src = as_indices(source_nodes, N, name="source_nodes")
     if source_dists is None:
@@ -420,6 +533,12 @@ def graph_relaxation(G, source_nodes, source_dists=None, *, max_sweeps: int | No
     [0.0, 1.0, 2.0]
     """
     G, src, sd = _check_graph(G, source_nodes, source_dists)
+    d, pred = _relaxation(G, src, sd, max_sweeps, return_predecessors)
+    return (d, pred) if return_predecessors else d
+
+
+def _relaxation(G, src, sd, max_sweeps, want_pred):
+    """:func:`graph_relaxation` on checked input: ``(dist, pred or None)``."""
     N = G.shape[0]
     max_sweeps = N if max_sweeps is None else as_nonnegative_int(max_sweeps, name="max_sweeps", minimum=1)
     d0 = _init(N, src, sd)
@@ -435,8 +554,8 @@ def graph_relaxation(G, source_nodes, source_dists=None, *, max_sweeps: int | No
     else:
         raise ValueError(f"max_sweeps: the distances have not converged after {max_sweeps} sweeps; "
                          f"expected a larger bound (N - 1 = {N - 1} sweeps always suffice)")
-    if not return_predecessors:
-        return d
+    if not want_pred:
+        return d, None
     pred = np.full(N, -1, dtype=np.int64)
     tight = (d[rows] + w == d[cols]) & (d[cols] < d0[cols])
     pred[cols[tight]] = rows[tight]
@@ -606,46 +725,35 @@ def _slf_lll_kernel(indptr, indices, data, d, pred, budget):
     return True
 
 
-_COMPILED = {}
-
-
 # bound at module level so that a test can monkeypatch this module's view of it
-from ..accel import numba_available as _numba_available  # noqa: E402
+from ..accel import compiled as _compiled, numba_available as _numba_available  # noqa: E402
 
 
-def _compiled(name):
-    """The numba-compiled kernel ``name`` (compiled once, cached on disk)."""
-    if name not in _COMPILED:
-        import numba
-        _COMPILED[name] = numba.njit(cache=True, nogil=True)(globals()[name])
-    return _COMPILED[name]
-
-
-def _run_kernel(name, G, src, sd, *extra):
+def _run_kernel(kernel, G, src, sd, *extra):
     N = G.shape[0]
     d = _init(N, src, sd)
     pred = np.full(N, -1, dtype=np.int64)
-    ok = _compiled(name)(G.indptr, G.indices, G.data, d, pred, *extra)
+    ok = _compiled(kernel)(G.indptr, G.indices, G.data, d, pred, *extra)
     if ok is False:
         raise RuntimeError("slf_lll: iteration budget exceeded")
     return d, pred
 
 
-#: ``method="auto"`` uses the numba-compiled kernels from this many nodes on (if numba is
-#: installed): below it the pure Python/numpy code is fast in absolute terms and a fresh
-#: process would spend longer loading (or compiling) the kernels than running them.
-COMPILED_MIN_NODES = 20_000
+#: ``method="auto"`` without numba: the pure-Python kernel (``pure[0]``) below this many nodes,
+#: the vectorised one (``pure[1]``) from here on.
+VECTORISED_MIN_NODES = 3000
 
 
-def _pick_method(method, pure, N):
-    """Resolve ``method``: 'auto' -> compiled for N >= COMPILED_MIN_NODES with numba, else pure[0] below 3000 nodes, else pure[1]."""
+def _pick_method(method, pure, N=None):
+    """Resolve ``method``: 'auto' -> 'compiled' whenever numba is installed (every size: the kernels are
+    cached on disk), else ``pure[0]`` below VECTORISED_MIN_NODES nodes and ``pure[1]`` from there on."""
     as_choice(method, ("auto", "compiled") + pure, name="method")
     if method == "compiled" and not _numba_available():
         raise ValueError(f"method: 'compiled' needs numba (not installed); expected one of {pure}")
     if method == "auto":
-        if N >= COMPILED_MIN_NODES and _numba_available():
+        if _numba_available():
             return "compiled"
-        method = pure[0] if N < 3000 else pure[1]
+        method = pure[0] if N is not None and N < VECTORISED_MIN_NODES else pure[1]
     return method
 
 
@@ -668,9 +776,9 @@ def dijkstra_graph(G, source_nodes, source_dists=None, *, return_predecessors: b
         step, every queued node that provably has its final label (Crauser et
         al.'s OUT criterion :math:`d[v] \le \min_{u \in Q} d[u] + w^{out}_{\min}(u)`
         and IN criterion :math:`d[v] - w^{in}_{\min}(v) \le \min_{u\in Q} d[u]`),
-        with numpy over the whole batch.  ``"auto"``: compiled if numba is
-        installed and ``N >= COMPILED_MIN_NODES`` (20000), else heap below
-        3000 nodes and frontier above.  All give
+        with numpy over the whole batch.  ``"auto"``: compiled whenever numba is
+        installed (at every size: the kernel is cached on disk, ``python -m
+        geomlab.warmup``), else heap below 3000 nodes and frontier above.  All give
         the same distances.
 
     Returns
@@ -704,12 +812,16 @@ def dijkstra_graph(G, source_nodes, source_dists=None, *, return_predecessors: b
     ([0.0, 1.0, 2.0], [0, 1, 2])
     """
     G, src, sd = _check_graph(G, source_nodes, source_dists)
+    d, pred = _dijkstra(G, src, sd, method)
+    return (d, pred) if return_predecessors else d
+
+
+def _dijkstra(G, src, sd, method):
+    """:func:`dijkstra_graph` on checked input (CSR float64, sources, their distances): ``(dist, pred)``."""
     method = _pick_method(method, ("heap", "frontier"), G.shape[0])
     if method == "compiled":
-        d, pred = _run_kernel("_dijkstra_kernel", G, src, sd)
-    else:
-        d, pred = (_dijkstra_heap if method == "heap" else _dijkstra_frontier)(G, src, sd)
-    return (d, pred) if return_predecessors else d
+        return _run_kernel(_dijkstra_kernel, G, src, sd)
+    return (_dijkstra_heap if method == "heap" else _dijkstra_frontier)(G, src, sd)
 
 
 def _slf_lll_deque(G, src, sd):
@@ -803,8 +915,8 @@ def slf_lll_graph(G, source_nodes, source_dists=None, *, return_predecessors: bo
         queued nodes whose label is at most the queue mean at once (LLL as a
         threshold; the order inside a batch is irrelevant).  ``"compiled"``:
         the deque method on a circular buffer (``_slf_lll_kernel``) compiled
-        with numba.  ``"auto"``: compiled if numba is installed and
-        ``N >= COMPILED_MIN_NODES``, else deque below 3000 nodes and batch above.
+        with numba.  ``"auto"``: compiled whenever numba is installed, else
+        deque below 3000 nodes and batch above.
 
     Returns
     -------
@@ -833,12 +945,16 @@ def slf_lll_graph(G, source_nodes, source_dists=None, *, return_predecessors: bo
     [0.0, 1.0, 2.0]
     """
     G, src, sd = _check_graph(G, source_nodes, source_dists)
+    d, pred = _slf_lll(G, src, sd, method)
+    return (d, pred) if return_predecessors else d
+
+
+def _slf_lll(G, src, sd, method):
+    """:func:`slf_lll_graph` on checked input: ``(dist, pred)``."""
     method = _pick_method(method, ("deque", "batch"), G.shape[0])
     if method == "compiled":
-        d, pred = _run_kernel("_slf_lll_kernel", G, src, sd, 50 * (G.shape[0] + G.nnz) + 100)
-    else:
-        d, pred = (_slf_lll_deque if method == "deque" else _slf_lll_batch)(G, src, sd)
-    return (d, pred) if return_predecessors else d
+        return _run_kernel(_slf_lll_kernel, G, src, sd, 50 * (G.shape[0] + G.nnz) + 100)
+    return (_slf_lll_deque if method == "deque" else _slf_lll_batch)(G, src, sd)
 
 
 def shortest_path(pred, target) -> np.ndarray:
@@ -884,13 +1000,12 @@ def shortest_path(pred, target) -> np.ndarray:
     raise ValueError("pred: contains a cycle; expected a shortest-path tree")
 
 
-def _vertex_distance(V, F, sources, graph, steiner_points, solver, return_predecessors, **kw):
-    G = _as_graph(V, F, graph, steiner_points)
+def _vertex_distance(V, F, sources, graph, steiner_points, search, return_predecessors):
+    """Validate once (mesh, graph, sources), then ``search(CSR, nodes, dists) -> (dist, pred)`` unchecked."""
+    G, M = _as_graph(V, F, graph, steiner_points)
     nodes, dists = graph_sources(G, sources)
-    out = solver(G.graph, nodes, dists, return_predecessors=return_predecessors, **kw)
-    if return_predecessors:
-        return out[0][G.vertex_nodes], out[1]
-    return out[G.vertex_nodes]
+    d, pred = search(M, nodes, dists)
+    return (d[G.vertex_nodes], pred) if return_predecessors else d[G.vertex_nodes]
 
 
 def dijkstra(V, F, sources, *, graph="edges", steiner_points: int = 2,
@@ -948,8 +1063,8 @@ def dijkstra(V, F, sources, *, graph="edges", steiner_points: int = 2,
     >>> bool(d[0] == 0 and np.all(d >= np.linalg.norm(V - V[0], axis=1) - 1e-12))   # chords are shorter
     True
     """
-    return _vertex_distance(V, F, sources, graph, steiner_points, dijkstra_graph,
-                            return_predecessors, method=method)
+    return _vertex_distance(V, F, sources, graph, steiner_points,
+                            lambda M, s, d: _dijkstra(M, s, d, method), return_predecessors)
 
 
 def slf_lll(V, F, sources, *, graph="edges", steiner_points: int = 2,
@@ -971,8 +1086,8 @@ def slf_lll(V, F, sources, *, graph="edges", steiner_points: int = 2,
     >>> bool(np.allclose(slf_lll(V, F, 0), dijkstra(V, F, 0)))
     True
     """
-    return _vertex_distance(V, F, sources, graph, steiner_points, slf_lll_graph,
-                            return_predecessors, method=method)
+    return _vertex_distance(V, F, sources, graph, steiner_points,
+                            lambda M, s, d: _slf_lll(M, s, d, method), return_predecessors)
 
 
 def relaxation(V, F, sources, *, graph="edges", steiner_points: int = 2,
@@ -990,5 +1105,6 @@ def relaxation(V, F, sources, *, graph="edges", steiner_points: int = 2,
     >>> bool(np.allclose(relaxation(V, F, 0), dijkstra(V, F, 0)))
     True
     """
-    return _vertex_distance(V, F, sources, graph, steiner_points, graph_relaxation,
-                            return_predecessors, max_sweeps=max_sweeps)
+    return _vertex_distance(V, F, sources, graph, steiner_points,
+                            lambda M, s, d: _relaxation(M, s, d, max_sweeps, return_predecessors),
+                            return_predecessors)
