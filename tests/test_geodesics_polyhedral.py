@@ -172,3 +172,28 @@ def test_unfold_one_ring_on_nonmanifold_meshes():
         unfold_one_ring(V, F, 1)
     ring, P = unfold_one_ring(V, F, 2)
     assert sorted(ring.tolist()) == [0, 1]
+
+
+def test_one_mesh_topology_for_the_solvers_tracing_and_chapter_16():
+    """prepare_mesh (exact, fast marching, heat, DGG) and tracing build the same MeshTopology class."""
+    from geomlab import mesh
+    from geomlab.geodesics._support import prepare_mesh
+    V, F = grid(5)
+    _, _, solver_topo = prepare_mesh(V, F, edge_manifold=False)
+    T = MeshTopology(F, len(V))
+    assert type(solver_topo) is MeshTopology
+    for name in ("edges", "face_edges", "count", "edge_faces", "neighbors", "boundary", "vertex_face",
+                 "vertex_corner", "labels"):
+        np.testing.assert_array_equal(getattr(solver_topo, name), getattr(T, name))
+    np.testing.assert_array_equal(T.edges, mesh.edges(F))              # the library's one edge order
+    np.testing.assert_array_equal(T.boundary, mesh.boundary_vertices(F, n_vertices=len(V)))
+    assert T.E is T.edges and T.EF is T.edge_faces and T.FE is T.face_edges and T.boundary_vertex is T.boundary
+    L = np.linalg.norm(V[T.edges[:, 1]] - V[T.edges[:, 0]], axis=1)
+    assert T.h is None and solver_topo.h == pytest.approx(L.mean(), rel=1e-15)
+    f, i = np.nonzero(T.neighbors >= 0)                                  # the neighbour shares that edge
+    g = T.neighbors[f, i]
+    assert np.all((T.face_edges[f, i][:, None] == T.face_edges[g]).sum(axis=1) == 1) and np.all(f != g)
+    # any mesh with manifold=False: the first two faces of a fin edge, its face count
+    Vn, Fn = defect_nonmanifold_edge()
+    Tn = MeshTopology(Fn, len(Vn), manifold=False)
+    assert Tn.count.max() == 3 and np.all(Tn.edge_faces[Tn.count == 3] >= 0)

@@ -24,10 +24,7 @@ GRAPH, PRIVATE = scan.scan()
 
 #: Cross-module private imports left in files that another change owns, with the reason;
 #: each entry must still occur (delete it once the import is gone).
-PENDING = {
-    ("geomlab.exercises.ch12", "geomlab.deformation._best_rotations"):
-        "geomlab/exercises/ch12.py is edited elsewhere; it should import deformation.best_rotations",
-}
+PENDING: dict[tuple[str, str], str] = {}
 
 
 def test_the_scan_sees_the_package():

@@ -1,18 +1,23 @@
-"""Private helpers shared by the geodesic solvers of geodesics-B (exact, fast marching, heat).
+"""The mesh topology shared by the geodesic methods (chapters 14-16), built once per mesh.
 
-Mesh topology (edges and the faces on each side), manifold checks,
-connected components and the translation of ``sources`` (vertex indices or
-:class:`~geomlab.meshpoint.MeshPoint`) into arrays.  Nothing here is public API.
+:class:`MeshTopology` (edges and the faces on each side, face neighbours, fans,
+components, the translation of ``sources`` -- vertex indices or
+:class:`~geomlab.meshpoint.MeshPoint` -- into arrays); :func:`prepare_mesh`, the
+validation every solver starts with; :func:`edge_incidence` and :func:`face_pairs`
+for the graph builders.  The public home of the class is
+:mod:`geomlab.geodesics.polyhedral` (and :mod:`geomlab.geodesics`).
 """
 from __future__ import annotations
 
 import numbers
+from functools import cached_property
 
 import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components
 
-from .._validate import as_index, check_mesh
+from .._validate import as_faces, as_index, as_nonnegative_int, check_mesh
+from ..mesh import check_manifold, make_manifold
 from ..meshpoint import MeshPoint
 
 __all__ = ["MeshTopology", "prepare_mesh", "edge_incidence", "face_pairs"]
@@ -55,47 +60,176 @@ def face_pairs(count, faces, start):
 
 
 class MeshTopology:
-    """Edges, edge-face incidence, components and a vertex -> face map of a validated mesh.
+    """The topology of a triangle mesh that the geodesic methods use, built once (chapters 14-16).
 
-    Works on any triangle mesh; on an edge with more than two faces ``EF``
-    holds the first two (callers that walk across edges must check ``count``).
+    Edges and the faces on them, the face across each edge, boundary vertices,
+    connected components, one face at each vertex, and the ordered fan of faces
+    around a vertex.  Tracing, the graphs, the exact, fast-marching and heat
+    solvers and chapter 16's canvas all read this one object.
+
+    Parameters
+    ----------
+    F : (m, 3) array_like of int
+        Triangles (validated: indices in ``[0, n_vertices)``).
+    n_vertices : int
+    manifold : bool, keyword-only
+        True (default): refuse a non-manifold mesh (the message, from
+        :func:`geomlab.mesh.check_manifold`, names the offending edges or vertices
+        and the repair :func:`geomlab.mesh.make_manifold`).  False: accept any
+        triangle mesh; on an edge with more than two faces ``edge_faces`` holds the
+        first two (callers that walk across edges check ``count``).
+    V : (n, 3) ndarray of float, optional, keyword-only
+        The vertex positions; only for ``h``.
 
     Attributes
     ----------
-    E : (ne, 2) int64, ``E[:, 0] < E[:, 1]``
-    FE : (m, 3) int64, ``FE[f, i]`` the edge opposite corner ``i`` (joining ``F[f, i+1]``, ``F[f, i+2]``)
-    count : (ne,) int64, faces per edge
-    EF : (ne, 2) int64, the faces on each side of each edge (-1 for none)
-    boundary_vertex : (n,) bool
-    labels : (n,) int64, connected component of each vertex
-    vf : (n,) int64, one face containing each vertex (-1 for unreferenced vertices)
-    vc : (n,) int64, the corner of ``vf`` at that vertex
+    F : (m, 3) int64
+    n, m : int
+        Numbers of vertices and faces.
+    edges : (e, 2) int64
+        Unique undirected edges, rows sorted (``edges[:, 0] < edges[:, 1]``), in
+        lexicographic order (the order of :func:`geomlab.mesh.edges`).
+    face_edges : (m, 3) int64
+        ``face_edges[f, i]`` is the edge opposite corner ``i`` of face ``f``,
+        i.e. the edge ``(F[f, i+1], F[f, i+2])``.
+    count : (e,) int64
+        Faces per edge.
+    edge_faces : (e, 2) int64
+        The (first two) faces of each edge in increasing order; ``-1`` for none.
+    neighbors : (m, 3) int64
+        ``neighbors[f, i]`` is the face across the edge opposite corner ``i``
+        (``-1`` at a boundary edge).
+    boundary : (n,) bool
+        Vertices on a boundary edge (an edge with one face).
+    vertex_face, vertex_corner : (n,) int64
+        The first face containing each vertex and the vertex's corner in it
+        (``-1`` and 0 for unreferenced vertices).
+    labels : (n,) int64
+        Connected component of each vertex through the edges (computed on first use).
+    h : float or None
+        Mean edge length when ``V`` was given (the solvers' length scale).
+
+    Notes
+    -----
+    ``E``, ``FE``, ``EF`` and ``boundary_vertex`` are the short names the solvers'
+    formulas use for ``edges``, ``face_edges``, ``edge_faces`` and ``boundary``
+    (the same arrays).
+
+    Raises
+    ------
+    ValueError
+        Bad ``F`` / ``n_vertices``; with ``manifold=True`` non-manifold input.
     """
 
-    def __init__(self, V, F):
-        n, m = V.shape[0], F.shape[0]
-        self.E, self.FE, count, faces, start = edge_incidence(F, n)
-        self.count = count
-        uniq = self.E[:, 0]
-        EF = np.full((len(uniq), 2), -1, dtype=np.int64)
+    @classmethod
+    def of_any_mesh(cls, V, F):
+        """``(topology, V2, F2, parent)``: the topology of ``(V, F)``, or of its manifold repair.
+
+        A manifold mesh is used as it is (``V2, F2 = V, F``, ``parent = None``); otherwise the
+        topology is built on :func:`geomlab.mesh.make_manifold`'s split (same faces in the same
+        order, ``parent`` mapping the vertices back).  Used by tracing and chapter 16.
+        """
+        try:
+            return cls(F, V.shape[0]), V, F, None
+        except ValueError:                               # non-manifold: work on the split mesh
+            V2, F2, parent = make_manifold(V, F)
+            return cls(F2, V2.shape[0]), V2, F2, parent
+
+    def __init__(self, F, n_vertices, *, manifold: bool = True, V=None):
+        n = as_nonnegative_int(n_vertices, name="n_vertices", minimum=1)
+        F = as_faces(F, n_vertices=n)
+        if manifold:
+            check_manifold(F)
+        m = F.shape[0]
+        self.F, self.n, self.m = F, n, m
+        E, FE, count, faces, start = edge_incidence(F, n)
+        self.edges, self.face_edges, self.count = E, FE, count
+        EF = np.full((E.shape[0], 2), -1, dtype=np.int64)
         EF[:, 0] = faces[start]
         two = count >= 2
         EF[two, 1] = faces[start[two] + 1]
-        self.EF = EF
+        self.edge_faces = EF
+        # the face across the edge opposite each corner: the other of the edge's (first) two faces
+        other = np.where(EF[FE, 0] == np.arange(m)[:, None], EF[FE, 1], EF[FE, 0])
+        self.neighbors = other
         bnd = np.zeros(n, dtype=bool)
-        bnd[self.E[count == 1].ravel()] = True
-        self.boundary_vertex = bnd
-        A = sp.coo_matrix((np.ones(2 * len(uniq)), (np.r_[self.E[:, 0], self.E[:, 1]],
-                                                      np.r_[self.E[:, 1], self.E[:, 0]])), shape=(n, n))
-        self.labels = connected_components(A, directed=False)[1]
+        bnd[E[count == 1].ravel()] = True
+        self.boundary = bnd
         vf = np.full(n, -1, dtype=np.int64)
         vc = np.zeros(n, dtype=np.int64)
         corners = np.arange(3 * m)[::-1]
         vf[F.ravel()[corners]] = corners // 3          # reversed so the first face wins
         vc[F.ravel()[corners]] = corners % 3
-        self.vf, self.vc = vf, vc
-        self.n, self.m = n, m
-        self.h = float(np.linalg.norm(V[self.E[:, 1]] - V[self.E[:, 0]], axis=1).mean())
+        self.vertex_face, self.vertex_corner = vf, vc
+        self.h = None if V is None else \
+            float(np.linalg.norm(V[E[:, 1]] - V[E[:, 0]], axis=1).mean()) if len(E) else 0.0
+        self._fans = {}
+
+    # the solvers' short names
+    E = property(lambda self: self.edges, doc="``edges``")
+    FE = property(lambda self: self.face_edges, doc="``face_edges``")
+    EF = property(lambda self: self.edge_faces, doc="``edge_faces``")
+    boundary_vertex = property(lambda self: self.boundary, doc="``boundary``")
+
+    @cached_property
+    def labels(self) -> np.ndarray:
+        """Connected component (n,) of each vertex through the edges (scipy's numbering)."""
+        E, n = self.edges, self.n
+        A = sp.coo_matrix((np.ones(2 * len(E)), (np.r_[E[:, 0], E[:, 1]], np.r_[E[:, 1], E[:, 0]])),
+                          shape=(n, n))
+        return connected_components(A, directed=False)[1]
+
+    def fan(self, v):
+        """Ordered faces around vertex ``v`` (a manifold vertex).
+
+        Returns
+        -------
+        fan : list of (face, first, second)
+            Consecutive entries share the edge ``(v, second)`` = ``(v, next first)``;
+            ``first``/``second`` are the other two vertices of the face, so the
+            wedge of the face at ``v`` goes from edge ``(v, first)`` to edge
+            ``(v, second)``.  For a boundary vertex the fan starts and ends at
+            the boundary edges.
+        closed : bool
+            False for a boundary vertex.
+        """
+        v = as_index(v, self.n, name="v")
+        if v in self._fans:
+            return self._fans[v]
+        F = self.F
+        f0 = int(self.vertex_face[v])
+        if f0 < 0:
+            raise ValueError(f"v: vertex {v} is not referenced by any face; expected a vertex of the mesh")
+        closed = not self.boundary[v]
+        if not closed:  # rotate backwards to the boundary face
+            f, c = f0, int(np.flatnonzero(F[f0] == v)[0])
+            first = int(F[f, (c + 1) % 3])
+            for _ in range(F.shape[0] + 1):
+                # face across edge (v, first) is opposite the third vertex
+                third_corner = int(np.flatnonzero((F[f] != v) & (F[f] != first))[0])
+                g = int(self.neighbors[f, third_corner])
+                if g < 0:
+                    break
+                f = g
+                first = int(F[g][(F[g] != v) & (F[g] != first)][0])
+            # f now has a boundary edge (v, first): its wedge starts there
+            f0 = f
+            start_first = first
+        else:
+            c = int(np.flatnonzero(F[f0] == v)[0])
+            start_first = int(F[f0, (c + 1) % 3])
+        fan = []
+        f, first = f0, start_first
+        for _ in range(F.shape[0] + 1):
+            second = int(F[f][(F[f] != v) & (F[f] != first)][0])
+            fan.append((f, first, second))
+            third_corner = int(np.flatnonzero(F[f] == first)[0])   # corner opposite edge (v, second)
+            g = int(self.neighbors[f, third_corner])
+            if g < 0 or g == f0:
+                break
+            f, first = g, second
+        self._fans[v] = (fan, closed)
+        return fan, closed
 
     def sources(self, sources, V, F, *, name: str = "sources"):
         """Sources as ``(faces (k,), bary (k, 3), positions (k, 3))``.
@@ -128,10 +262,10 @@ class MeshTopology:
                 bary[k] = s.bary
             else:
                 v = as_index(s, self.n, name=f"{name}: vertex")
-                if self.vf[v] < 0:
+                if self.vertex_face[v] < 0:
                     raise ValueError(f"{name}: vertex {v} is not referenced by any face")
-                faces[k] = self.vf[v]
-                bary[k, self.vc[v]] = 1.0
+                faces[k] = self.vertex_face[v]
+                bary[k, self.vertex_corner[v]] = 1.0
         pos = np.einsum("ki,kij->kj", bary, V[F[faces]])
         return faces, bary, pos
 
@@ -146,18 +280,13 @@ def prepare_mesh(V, F, *, name: str = "F", vertex_manifold: bool = False, edge_m
     rejected too (via :func:`geomlab.mesh.check_manifold`).
     """
     V, F = check_mesh(V, F)
-    topo = MeshTopology(V, F)
-    bad = topo.E[topo.count > 2] if edge_manifold else topo.E[:0]
+    topo = MeshTopology(F, V.shape[0], manifold=False, V=V)
+    bad = topo.edges[topo.count > 2] if edge_manifold else topo.edges[:0]
     if len(bad):
         raise ValueError(f"{name}: non-manifold edge(s) {bad[:10].tolist()} (with "
                          f"{topo.count[topo.count > 2][:10].tolist()} faces); expected a manifold "
                          "triangle mesh with at most 2 faces per edge (repair it with "
                          "geomlab.mesh.make_manifold)")
     if vertex_manifold:
-        try:
-            from ..mesh import check_manifold
-        except ImportError:  # pragma: no cover
-            check_manifold = None
-        if check_manifold is not None:
-            check_manifold(F, name=name)
+        check_manifold(F, name=name)
     return V, F, topo

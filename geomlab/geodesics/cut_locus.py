@@ -30,6 +30,7 @@ import numpy as np
 
 from .._validate import as_distance_field, as_positive, check_mesh
 from ..functions import face_gradient
+from ._support import edge_incidence, face_pairs
 
 __all__ = ["CutLocus", "cut_locus", "face_gradients"]
 
@@ -160,29 +161,12 @@ def _face_pairs(F, n):
 
     Any triangle mesh: an edge with ``c`` faces gives ``c (c - 1) / 2`` pairs
     (one on a manifold edge, none on a boundary edge); two copies of one
-    triangle are not a pair.
+    triangle are not a pair.  From the geodesics' one edge incidence
+    (:func:`geomlab.geodesics._support.face_pairs`).
     """
-    a, b = F[:, [1, 2, 0]].ravel(), F[:, [2, 0, 1]].ravel()
-    lo, hi = np.minimum(a, b), np.maximum(a, b)
-    key = lo * n + hi
-    order = np.argsort(key, kind="stable")
-    ks = key[order]
-    start = np.flatnonzero(np.r_[True, ks[1:] != ks[:-1]])
-    count = np.diff(np.r_[start, ks.size])
-    faces, third = order // 3, F.ravel()[order]          # the face of each side and its opposite corner
-    parts = []
-    for p in range(int(count.max(initial=0)) - 1):
-        for q in range(p + 1, int(count.max())):
-            e = start[count > q]
-            i, j = e + p, e + q
-            distinct = third[i] != third[j]
-            parts.append((e[distinct], faces[i[distinct]], faces[j[distinct]]))
-    if not parts:
-        z = np.zeros(0, dtype=np.int64)
-        return np.zeros((0, 2), dtype=np.int64), z, z
-    e = np.concatenate([x for x, _, _ in parts])
-    f = np.concatenate([x for _, x, _ in parts])
-    g = np.concatenate([x for _, _, x in parts])
+    E, _, count, faces, start = edge_incidence(F, n)
+    e, f, g = face_pairs(count, faces, start)
+    distinct = F[f].sum(axis=1) != F[g].sum(axis=1)      # the third vertices differ (the edge is shared)
+    e, f, g = e[distinct], f[distinct], g[distinct]
     o = np.argsort(e, kind="stable")
-    e, f, g = e[o], f[o], g[o]
-    return np.stack([lo[order][e], hi[order][e]], axis=1).astype(np.int64), f.astype(np.int64), g.astype(np.int64)
+    return E[e[o]], f[o].astype(np.int64), g[o].astype(np.int64)

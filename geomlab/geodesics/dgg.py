@@ -40,7 +40,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from .._validate import as_choice, as_nonnegative_int, as_positive
-from ._support import edge_incidence, prepare_mesh
+from ._support import prepare_mesh
 from .graphs import GeodesicGraph, dijkstra_graph, graph_sources
 
 __all__ = ["DiscreteGeodesicGraph", "dgg_distance"]
@@ -296,19 +296,6 @@ from ..accel import numba_available as _numba_available  # noqa: E402
 
 # ---------------------------------------------------------------------------------------------
 
-def _face_adjacency(F, n):
-    """``nbr[f, i]``: the face across the edge opposite corner ``i`` of ``f`` (-1 on a boundary or
-    non-manifold edge)."""
-    m = F.shape[0]
-    E, FE, count, faces, start = edge_incidence(F, n)
-    e = FE.ravel()
-    f = np.repeat(np.arange(m), 3)
-    first, second = faces[start[e]], faces[np.minimum(start[e] + 1, len(faces) - 1)]
-    other = np.where(first == f, second, first)
-    nbr = np.where(count[e] == 2, other, -1).reshape(m, 3)
-    return nbr.astype(np.int64)
-
-
 class DiscreteGeodesicGraph:
     r"""The discrete geodesic graph (DGG) of a triangle mesh (§15.2.7), kept for repeated queries.
 
@@ -420,7 +407,8 @@ class DiscreteGeodesicGraph:
         self.V, self.F, self.eps, self.method = V, F, eps, method
         L = np.stack([np.linalg.norm(V[F[:, (i + 2) % 3]] - V[F[:, (i + 1) % 3]], axis=1)
                       for i in range(3)], axis=1)
-        nbr = _face_adjacency(F, n)
+        # the face across each edge; -1 on a boundary or non-manifold edge (the windows stop there)
+        nbr = np.where(topo.count[topo.face_edges] == 2, topo.neighbors, -1)
         corners = np.argsort(F.ravel(), kind="stable")
         vptr = np.concatenate([[0], np.cumsum(np.bincount(F.ravel(), minlength=n))]).astype(np.int64)
         src, dst, w, trunc = _kernel("_direct_kernel", method)(

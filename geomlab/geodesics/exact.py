@@ -348,7 +348,7 @@ class ExactGeodesics:
         order = np.argsort(parent, kind="stable")
         self._copies = (np.concatenate([[0], np.cumsum(np.bincount(parent, minlength=n_in))]), order)
         self.n, self.m = V.shape[0], F.shape[0]
-        E, EF, FE = topo.E, topo.EF, topo.FE
+        E, EF, FE = topo.edges, topo.edge_faces, topo.face_edges
         self.edges, self.edge_faces = E, EF
         ne = E.shape[0]
         A, B = V[E[:, 0]], V[E[:, 1]]
@@ -368,7 +368,7 @@ class ExactGeodesics:
         theta = corner_angles(V, F)
         total = np.bincount(F.ravel(), weights=theta.ravel(), minlength=self.n)
         self.total_angle = total
-        self.pseudo_source_vertex = (total > 2 * np.pi * (1 + 1e-9)) | topo.boundary_vertex
+        self.pseudo_source_vertex = (total > 2 * np.pi * (1 + 1e-9)) | topo.boundary
         # propagation records per (edge, side), as arrays (the compiled kernel reads them; the
         # Python propagation reads the same numbers as lists, _rec): the opposite vertex q in the
         # edge's frame, and for the two target edges (a, q) and (b, q) of the face the first end
@@ -428,7 +428,7 @@ class ExactGeodesics:
 
     @cached_property
     def _FE(self):
-        return self._topo.FE.tolist()
+        return self._topo.face_edges.tolist()
 
     @cached_property
     def _Flist(self):
@@ -578,7 +578,7 @@ class ExactGeodesics:
         i64 = lambda a: np.ascontiguousarray(a, dtype=np.int64)    # noqa: E731 (one compiled signature)
         wf, wi, ptr, d, pops, radius = propagate_windows(
             np.ascontiguousarray(self._L_arr, dtype=float), i64(self.edges), i64(self.edge_faces),
-            i64(self._topo.FE), i64(self._vf_ptr), i64(self._vf_face_arr), i64(self._vf_corner_arr),
+            i64(self._topo.face_edges), i64(self._vf_ptr), i64(self._vf_face_arr), i64(self._vf_corner_arr),
             self._rec_q, self._rec_f, self._rec_i, np.ascontiguousarray(self.pseudo_source_vertex, dtype=bool),
             src_v, src_e, src_side, src_s, int(limit), float(stop))
         self._W = _WindowArrays(wf, wi, ptr)
@@ -589,7 +589,7 @@ class ExactGeodesics:
         E, EF = self.edges, self.edge_faces
         out = []
         for c in range(3):
-            e = int(self._topo.FE[f, c])
+            e = int(self._topo.face_edges[f, c])
             rel = p - self.V[E[e, 0]]
             sx = float(rel @ self._dir[e])
             sy = float(np.linalg.norm(rel - sx * self._dir[e]))

@@ -15,17 +15,19 @@ curvature).  Interior vertices are
 
 Boundary vertices get their own class (their 1-ring is a half disk).
 
-This module also holds the mesh topology used by :mod:`geomlab.geodesics.tracing`
-and :mod:`geomlab.geodesics.graphs` (face neighbours across edges, ordered fans
-of faces around vertices), with a manifold check.
+:class:`MeshTopology` (face neighbours across edges, ordered fans of faces around
+vertices, with a manifold check) is importable from here; it is defined once in
+:mod:`geomlab.geodesics._support`, beside the validation of the solvers, and is the
+one topology of tracing, the graphs, the solvers and chapter 16.
 """
 from __future__ import annotations
 
 import numpy as np
 
-from .._validate import as_faces, as_index, as_nonnegative_int, as_positive, check_mesh
+from .._validate import as_index, as_positive, check_mesh
 from ..ddg import angle_defect as _ddg_angle_defect
 from ..ddg import corner_angles
+from ._support import MeshTopology
 
 __all__ = [
     "ELLIPTIC", "EUCLIDEAN", "HYPERBOLIC", "BOUNDARY", "CLASS_NAMES",
@@ -38,152 +40,6 @@ ELLIPTIC, EUCLIDEAN, HYPERBOLIC, BOUNDARY = 1, 0, -1, 2
 #: Human-readable names of the class codes.
 CLASS_NAMES = {ELLIPTIC: "elliptic", EUCLIDEAN: "Euclidean", HYPERBOLIC: "hyperbolic",
                BOUNDARY: "boundary"}
-
-
-def _check_manifold(F):
-    """Raise ValueError naming non-manifold edges/vertices (uses geomlab.mesh if present)."""
-    try:
-        from ..mesh import check_manifold
-    except ImportError:  # pragma: no cover - geomlab.mesh is part of the package
-        check_manifold = None
-    if check_manifold is not None:
-        check_manifold(F)
-        return
-    key = np.sort(F[:, [1, 2, 0, 2, 0, 1]].reshape(-1, 3, 2), axis=2).reshape(-1, 2)
-    E, cnt = np.unique(key, axis=0, return_counts=True)
-    if np.any(cnt > 2):
-        raise ValueError(f"F: non-manifold edge(s) {E[cnt > 2][:10].tolist()} shared by more than "
-                         "two faces; expected a manifold mesh")
-
-
-class MeshTopology:
-    """Edge and fan topology of a manifold triangle mesh (used by tracing and graphs).
-
-    Parameters
-    ----------
-    F : (m, 3) array_like of int
-        A manifold triangle mesh (validated: indices in ``[0, n_vertices)``).
-    n_vertices : int
-
-    Attributes
-    ----------
-    edges : (e, 2) int64
-        Unique undirected edges, each row sorted.
-    face_edges : (m, 3) int64
-        ``face_edges[f, i]`` is the edge opposite corner ``i`` of face ``f``,
-        i.e. the edge ``(F[f, i+1], F[f, i+2])``.
-    edge_faces : (e, 2) int64
-        The (one or two) faces of each edge; ``-1`` on the boundary.
-    neighbors : (m, 3) int64
-        ``neighbors[f, i]`` is the face across the edge opposite corner ``i``
-        (``-1`` at a boundary edge).
-    boundary : (n,) bool
-        Vertices on a boundary edge.
-
-    Raises
-    ------
-    ValueError
-        Bad ``F`` / ``n_vertices``; non-manifold input (naming the offending
-        edges or vertices and the repair, :func:`geomlab.mesh.make_manifold`).
-    """
-
-    @classmethod
-    def of_any_mesh(cls, V, F):
-        """``(topology, V2, F2, parent)``: the topology of ``(V, F)``, or of its manifold repair.
-
-        A manifold mesh is used as it is (``V2, F2 = V, F``, ``parent = None``); otherwise the
-        topology is built on :func:`geomlab.mesh.make_manifold`'s split (same faces in the same
-        order, ``parent`` mapping the vertices back).  Used by tracing and chapter 16.
-        """
-        try:
-            return cls(F, V.shape[0]), V, F, None
-        except ValueError:                               # non-manifold: work on the split mesh
-            from ..mesh import make_manifold
-            V2, F2, parent = make_manifold(V, F)
-            return cls(F2, V2.shape[0]), V2, F2, parent
-
-    def __init__(self, F, n_vertices):
-        n_vertices = as_nonnegative_int(n_vertices, name="n_vertices", minimum=1)
-        F = as_faces(F, n_vertices=n_vertices)
-        _check_manifold(F)
-        self.F = F
-        self.n = n_vertices
-        m = F.shape[0]
-        a = F[:, [1, 2, 0]]
-        b = F[:, [2, 0, 1]]
-        key = np.sort(np.stack([a, b], axis=2), axis=2).reshape(-1, 2)   # (3m, 2), row 3f+i
-        E, inv, cnt = np.unique(key, axis=0, return_inverse=True, return_counts=True)
-        inv = inv.ravel()
-        self.edges = E.astype(np.int64)
-        self.face_edges = inv.reshape(m, 3).astype(np.int64)
-        order = np.argsort(inv, kind="stable")
-        first = np.searchsorted(inv[order], np.arange(E.shape[0]))
-        ef = np.full((E.shape[0], 2), -1, dtype=np.int64)
-        ef[:, 0] = order[first] // 3
-        two = cnt == 2
-        ef[two, 1] = order[first[two] + 1] // 3
-        self.edge_faces = ef
-        # neighbour across the edge opposite each corner
-        other = np.where(ef[inv, 0] == np.repeat(np.arange(m), 3), ef[inv, 1], ef[inv, 0])
-        self.neighbors = other.reshape(m, 3)
-        self.boundary = np.zeros(self.n, dtype=bool)
-        self.boundary[E[cnt == 1].ravel()] = True
-        # vertex -> one incident (face, corner)
-        self._vface = np.full(self.n, -1, dtype=np.int64)
-        self._vface[F[::-1].ravel()] = np.repeat(np.arange(m)[::-1], 3)
-        self._fans = {}
-
-    def fan(self, v):
-        """Ordered faces around vertex ``v``.
-
-        Returns
-        -------
-        fan : list of (face, first, second)
-            Consecutive entries share the edge ``(v, second)`` = ``(v, next first)``;
-            ``first``/``second`` are the other two vertices of the face, so the
-            wedge of the face at ``v`` goes from edge ``(v, first)`` to edge
-            ``(v, second)``.  For a boundary vertex the fan starts and ends at
-            the boundary edges.
-        closed : bool
-            False for a boundary vertex.
-        """
-        v = as_index(v, self.n, name="v")
-        if v in self._fans:
-            return self._fans[v]
-        F = self.F
-        f0 = int(self._vface[v])
-        if f0 < 0:
-            raise ValueError(f"v: vertex {v} is not referenced by any face; expected a vertex of the mesh")
-        closed = not self.boundary[v]
-        if not closed:  # rotate backwards to the boundary face
-            f, c = f0, int(np.flatnonzero(F[f0] == v)[0])
-            first = int(F[f, (c + 1) % 3])
-            for _ in range(F.shape[0] + 1):
-                # face across edge (v, first) is opposite the third vertex
-                third_corner = int(np.flatnonzero((F[f] != v) & (F[f] != first))[0])
-                g = int(self.neighbors[f, third_corner])
-                if g < 0:
-                    break
-                f = g
-                first = int(F[g][(F[g] != v) & (F[g] != first)][0])
-            # f now has a boundary edge (v, first): its wedge starts there
-            f0 = f
-            start_first = first
-        else:
-            c = int(np.flatnonzero(F[f0] == v)[0])
-            start_first = int(F[f0, (c + 1) % 3])
-        fan = []
-        f, first = f0, start_first
-        for _ in range(F.shape[0] + 1):
-            second = int(F[f][(F[f] != v) & (F[f] != first)][0])
-            fan.append((f, first, second))
-            third_corner = int(np.flatnonzero(F[f] == first)[0])   # corner opposite edge (v, second)
-            g = int(self.neighbors[f, third_corner])
-            if g < 0 or g == f0:
-                break
-            f, first = g, second
-        self._fans[v] = (fan, closed)
-        return fan, closed
 
 
 def total_angle(V, F) -> np.ndarray:
