@@ -15,9 +15,10 @@ these.  Degenerate faces never give NaN or inf (see :mod:`geomlab.ddg`).
 from __future__ import annotations
 
 import numpy as np
+import scipy.sparse as sp
 
 __all__ = ["COT_CLAMP", "face_normals", "kahan_corner_angles", "vertex_normals", "face_geometry",
-           "vertex_mass", "hat_gradients_and_areas", "integrated_divergence"]
+           "vertex_mass", "symmetric_from_faces", "hat_gradients_and_areas", "integrated_divergence"]
 
 #: Largest absolute cotangent returned by :func:`geomlab.ddg.cotangents` (angle ~1e-6 rad).
 COT_CLAMP = 1e6
@@ -145,6 +146,24 @@ def vertex_mass(FT, sq, dbl, cot, dot, n, kind):
                 a = area[any_obtuse]
                 corner[:, any_obtuse] = np.where(ob, a / 2.0, a / 4.0)
     return np.bincount(FT.ravel(), weights=np.ravel(corner), minlength=n)
+
+
+def symmetric_from_faces(FT, w, n) -> sp.csr_matrix:
+    """CSR matrix with ``w[i, f]`` on edge (F[f,i+1], F[f,i+2]) (both directions), rows summing to 0.
+
+    One COO -> CSR conversion (which sums duplicate edge entries); the
+    diagonal is computed with ``bincount`` and appended to the same COO.
+    """
+    idx = np.int32 if n < 2**31 - 1 else np.int64
+    FT = FT.astype(idx, copy=False)
+    I = FT[[1, 2, 0]].ravel()
+    J = FT[[2, 0, 1]].ravel()
+    wt = w.ravel()
+    d = -(np.bincount(I, wt, n) + np.bincount(J, wt, n))
+    ar = np.arange(n, dtype=idx)
+    M = sp.coo_matrix((np.concatenate([wt, wt, d]),
+                       (np.concatenate([I, J, ar]), np.concatenate([J, I, ar]))), shape=(n, n))
+    return M.tocsr()
 
 
 def hat_gradients_and_areas(V, F):

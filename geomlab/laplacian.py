@@ -59,6 +59,7 @@ import scipy.sparse as sp
 
 from ._validate import as_choice, as_faces, check_mesh
 from ._triangle_geometry import face_geometry, hat_gradients_and_areas, vertex_mass
+from ._triangle_geometry import symmetric_from_faces as _symmetric_from_faces
 from .intrinsic import intrinsic_delaunay_laplacian
 
 __all__ = [
@@ -76,24 +77,6 @@ _KINDS = ("barycentric", "voronoi", "mixed")
 
 
 # ----------------------------------------------------------------------------- assembly helpers
-
-def _symmetric_from_faces(FT, w, n) -> sp.csr_matrix:
-    """CSR matrix with ``w[i, f]`` on edge (F[f,i+1], F[f,i+2]) (both directions), rows summing to 0.
-
-    One COO -> CSR conversion (which sums duplicate edge entries); the
-    diagonal is computed with ``bincount`` and appended to the same COO.
-    """
-    idx = np.int32 if n < 2**31 - 1 else np.int64
-    FT = FT.astype(idx, copy=False)
-    I = FT[[1, 2, 0]].ravel()
-    J = FT[[2, 0, 1]].ravel()
-    wt = w.ravel()
-    d = -(np.bincount(I, wt, n) + np.bincount(J, wt, n))
-    ar = np.arange(n, dtype=idx)
-    M = sp.coo_matrix((np.concatenate([wt, wt, d]),
-                       (np.concatenate([I, J, ar]), np.concatenate([J, I, ar]))), shape=(n, n))
-    return M.tocsr()
-
 
 def _diag(d) -> sp.csr_matrix:
     n = d.shape[0]

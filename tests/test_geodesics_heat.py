@@ -136,3 +136,27 @@ def test_nonmanifold_accepted():
 def test_backend_is_reported():
     V, F = icosphere(1)
     assert HeatSolver(V, F).backend in ("cholespy", "scipy-splu")
+
+
+def _check_mesh_calls(f):
+    """How many times ``geomlab._validate.check_mesh`` runs during ``f()`` (whatever name it was imported as)."""
+    import cProfile
+    import pstats
+    pr = cProfile.Profile()
+    pr.enable()
+    f()
+    pr.disable()
+    return sum(v[1] for k, v in pstats.Stats(pr).stats.items()
+               if k[2] == "check_mesh" and k[0].replace("\\", "/").endswith("geomlab/_validate.py"))
+
+
+def test_one_shot_calls_check_the_mesh_once():
+    """heat_distance validates (V, F) once and passes the checked arrays inward (it ran check_mesh 4x)."""
+    from geomlab.geodesics import dijkstra, fast_marching
+    V, F = icosphere(2)
+    assert _check_mesh_calls(lambda: heat_distance(V, F, 0)) == 1
+    assert _check_mesh_calls(lambda: fast_marching(V, F, 0)) == 1
+    assert _check_mesh_calls(lambda: dijkstra(V, F, 0)) == 1
+    # the public entry still refuses bad input
+    with pytest.raises(ValueError, match="out of range"):
+        heat_distance(V, np.vstack([F, [[0, 1, len(V)]]]), 0)

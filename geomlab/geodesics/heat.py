@@ -20,13 +20,13 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse as sp
 
+from .._triangle_geometry import face_geometry, symmetric_from_faces, vertex_mass
 from .._triangle_geometry import hat_gradients_and_areas as _hat_gradients
 from .._triangle_geometry import integrated_divergence as _divergence
 from .._validate import as_choice, as_positive
 from ..functions import face_gradient, vertex_divergence
 from ..intrinsic import intrinsic_delaunay
 from ..linalg import SPDSolver
-from ..laplacian import cotan_laplacian, mass_matrix
 from ._support import prepare_mesh
 
 __all__ = ["HeatSolver", "heat_distance", "face_gradient", "vertex_divergence"]
@@ -122,11 +122,12 @@ class HeatSolver:
             self._G, self._A = T.hat_gradients()
             self._Lw = T.laplacian()
             self._M = T.mass_matrix(kind="barycentric")
-        else:
+        else:                     # (V, F) checked once by prepare_mesh: the unchecked per-face helpers
             self._Fg = F
             self._G, self._A = _hat_gradients(V, F)
-            self._Lw = cotan_laplacian(V, F)
-            self._M = mass_matrix(V, F, kind="barycentric")
+            FT, sq, dbl, cot, dot = face_geometry(V, F)
+            self._Lw = symmetric_from_faces(FT, 0.5 * cot, self.n)            # = cotan_laplacian(V, F)
+            self._M = sp.diags(vertex_mass(FT, sq, dbl, cot, dot, self.n, "barycentric"), format="csr")
         self._labels = topo.labels
         self._boundary_vertices = topo.boundary_vertex
         Mi = self._M.diagonal()
