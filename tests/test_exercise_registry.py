@@ -202,3 +202,27 @@ def test_switching_off_the_watch_is_caught():
     r = ch09.check_cotan_laplacian(sneaky)
     assert not r and r.points == 0 and "switched off" in r.message
     assert sys.getprofile() is None
+
+
+def test_library_shortcuts_are_caught():
+    """scipy's csgraph Dijkstra and its B-splines would do the core exercises of chapters 15 and 13."""
+    import numpy as np
+    import scipy.interpolate as si
+    import scipy.sparse as sp
+    from scipy.sparse.csgraph import dijkstra as scipy_dijkstra
+    from geomlab.exercises import ch13, ch15
+
+    def via_scipy(V, F, sources):
+        i, j = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]).T
+        w = np.linalg.norm(V[i] - V[j], axis=1)
+        G = sp.coo_matrix((w, (i, j)), shape=(len(V), len(V))).tocsr()
+        return scipy_dijkstra(G, directed=False, indices=sources, min_only=True)
+
+    r = ch15.check_dijkstra(via_scipy)
+    assert not r and r.points == 0 and r.forbidden_calls == ("scipy.sparse.csgraph",), str(r)
+
+    def via_bspline(P, knots, p, t):
+        return si.BSpline(np.asarray(knots, float), np.asarray(P, float), p)(t)
+
+    r = ch13.check_de_boor(via_bspline)
+    assert not r and r.points == 0 and "scipy.interpolate" in r.forbidden_calls, str(r)

@@ -19,11 +19,13 @@ from __future__ import annotations
 import copy
 import importlib
 import inspect
+import os
 import signal
 import sys
 import threading
 import time
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any, Callable, Sequence
 
 import numpy as np
@@ -166,7 +168,8 @@ def allclose(atol: float = 1e-8, rtol: float = 1e-6) -> Callable[[Any, Any], str
         if not np.all(np.isfinite(g) == np.isfinite(e)):
             return "returned NaN/inf where the reference is finite (or vice versa)"
         if not np.allclose(g, e, atol=atol, rtol=rtol, equal_nan=True):
-            diff = np.abs(np.nan_to_num(g - e))
+            with np.errstate(invalid="ignore"):
+                diff = np.abs(np.nan_to_num(g - e))
             i = np.unravel_index(np.argmax(diff), diff.shape) if diff.ndim else ()
             return (f"differs from the reference by {diff.max():.3g} "
                     f"(at index {tuple(int(x) for x in i)}: got {float(g[i])!r}, expected {float(e[i])!r})")
@@ -284,18 +287,46 @@ def _code_objects(obj) -> list:
 
 
 class _CallWatcher:
-    """Context manager recording calls of the given functions (a ``sys.setprofile`` hook)."""
+    """Context manager recording calls of the given functions (a ``sys.setprofile`` hook).
 
-    def __init__(self, names: Sequence[str]):
+    ``names`` are functions, methods or classes (their code objects are watched);
+    ``packages`` are whole library packages (``"scipy.sparse.csgraph"``): any
+    Python-level function of theirs that runs counts as a call of the package.
+    Compiled functions run no Python frame of their own, but every public
+    routine of scipy's compiled packages validates its input in Python first.
+    """
+
+    def __init__(self, names: Sequence[str], packages: Sequence[str] = ()):
         self.codes = {}
         for name in names:
             for code in _code_objects(_resolve(name)):
                 self.codes[code] = name
+        self.folders = []
+        for pkg in packages:
+            mod = importlib.import_module(pkg)
+            where = getattr(mod, "__path__", None)
+            folder = list(where)[0] if where else str(Path(mod.__file__).parent)
+            self.folders.append((str(Path(folder)) + os.sep, pkg))
+        self._memo: dict = {}
         self.seen: dict[str, None] = {}
+
+    @property
+    def active(self) -> bool:
+        return bool(self.codes or self.folders)
+
+    def _package_of(self, code):
+        hit = self._memo.get(code, False)
+        if hit is False:
+            hit = next((pkg for folder, pkg in self.folders if code.co_filename.startswith(folder)), None)
+            self._memo[code] = hit
+        return hit
 
     def _hook(self, frame, event, arg):
         if event == "call":
-            name = self.codes.get(frame.f_code)
+            code = frame.f_code
+            name = self.codes.get(code)
+            if name is None and self.folders:
+                name = self._package_of(code)
             if name is not None:
                 self.seen[name] = None
         if self._previous is not None:
@@ -303,13 +334,13 @@ class _CallWatcher:
 
     def __enter__(self):
         self._previous = sys.getprofile()
-        if self.codes:
+        if self.active:
             sys.setprofile(self._hook)
             threading.setprofile(self._hook)
         return self
 
     def __exit__(self, *exc):
-        if self.codes:
+        if self.active:
             if sys.getprofile() != self._hook:           # the student's code switched the watch off
                 self.seen["sys.setprofile (the checker's call watch was switched off)"] = None
             sys.setprofile(self._previous)
@@ -351,6 +382,7 @@ def check_function(student: Callable, reference: Callable, cases: Sequence[Case]
                    name: str | None = None,
                    compare: Callable[[Any, Any], str | None] | None = None,
                    forbidden: Sequence[str] = (),
+                   forbidden_packages: Sequence[str] = (),
                    n_visible: int | None = None,
                    reproduce: str | None = None,
                    max_points: float = 1.0,
@@ -372,6 +404,9 @@ def check_function(student: Callable, reference: Callable, cases: Sequence[Case]
     forbidden : sequence of str
         Dotted names of geomlab functions the student may not call (the ones
         a core exercise re-implements).  Any call fails the whole check.
+    forbidden_packages : sequence of str
+        Library packages that would do the exercise for the student
+        (``"scipy.sparse.csgraph"`` in a Dijkstra exercise); using them fails too.
     n_visible : int, optional
         Cases from this index on are hidden (graded runs): their inputs are not printed.
     reproduce : str, optional
@@ -403,7 +438,7 @@ def check_function(student: Callable, reference: Callable, cases: Sequence[Case]
     compare = compare or allclose()
     n = len(cases)
     n_visible = n if n_visible is None else n_visible
-    watcher = _CallWatcher(forbidden)
+    watcher = _CallWatcher(forbidden, forbidden_packages)
     outcomes = []
     spent = 0.0
     common = dict(n_cases=n, max_points=max_points, chapter=chapter)
@@ -498,6 +533,9 @@ class Exercise:
         Adapts the student's function before comparing (e.g. sparse → dense).
     time_limit : float
         Seconds the student's function may take over all cases.
+    forbids : tuple of str
+        Library packages that would do a core exercise for the student
+        (``"scipy.sparse.csgraph"``, ``"scipy.interpolate"``): using them fails the check too.
     """
 
     chapter: int
@@ -512,6 +550,7 @@ class Exercise:
     stub: str = ""
     prepare: Callable | None = None
     time_limit: float = 60.0
+    forbids: tuple = ()
 
     def __post_init__(self):
         if self.kind not in KINDS:
@@ -532,6 +571,7 @@ class Exercise:
         f = self.prepare(student) if (self.prepare is not None and callable(student)) else student
         return check_function(f, self.reference, cases, name=self.name, compare=self.compare,
                               forbidden=self.reimplements if self.kind == "core" else (),
+                              forbidden_packages=self.forbids if self.kind == "core" else (),
                               n_visible=len(visible), max_points=self.points,
                               reproduce=f'ch{self.chapter:02d}.cases("{self.name}")[{{i}}]',
                               time_limit=self.time_limit if time_limit is None else time_limit,
@@ -561,7 +601,7 @@ class Exercise:
         pts = f"{self.points} point" + ("s" if self.points != 1 else "")
         re = ""
         if self.reimplements:
-            re = "\n\nReimplements (do not call): " + ", ".join(f"``{r}``" for r in self.reimplements) + "."
+            re = "\n\nReimplements (do not call): " + ", ".join(f"``{r}``" for r in self.reimplements + self.forbids) + "."
         check.__doc__ = (f"{kind} ({pts}): check ``{self.stub}``.\n\n{self.summary}{re}\n\n"
                          f"Returns a :class:`~geomlab.exercises.CheckResult`; ``hidden=True`` adds the graded cases.")
         return check

@@ -200,7 +200,8 @@ DE_BOOR = Exercise(
     compare=allclose(atol=1e-9, rtol=1e-9),
     reimplements=("geomlab.splines.bspline", "geomlab.splines.de_boor", "geomlab.splines.bspline_basis",
                   "geomlab.splines._de_boor_point", "geomlab.splines._de_boor_levels",
-                  "geomlab.splines._basis_nonzero", "geomlab.splines._span"))
+                  "geomlab.splines._basis_nonzero", "geomlab.splines._span"),
+    forbids=("scipy.interpolate",))
 
 
 # ----------------------------------------------------------------------------- core: knot refinement

@@ -225,7 +225,8 @@ DIJKSTRA = Exercise(
     reimplements=("geomlab.geodesics.graphs.dijkstra", "geomlab.geodesics.graphs.dijkstra_graph",
                   "geomlab.geodesics.graphs.slf_lll", "geomlab.geodesics.graphs.slf_lll_graph",
                   "geomlab.geodesics.graphs.relaxation", "geomlab.geodesics.graphs.graph_relaxation",
-                  "geomlab.geodesics.graphs.geodesic_graph"))
+                  "geomlab.geodesics.graphs.geodesic_graph"),
+    forbids=("scipy.sparse.csgraph",))
 
 
 def _close_to_scale(tol: float):
