@@ -14,7 +14,7 @@ import numpy as np
 
 from ._validate import as_index, check_mesh
 
-__all__ = ["MeshPoint", "mesh_point_position", "as_mesh_points", "vertex_mesh_point"]
+__all__ = ["MeshPoint", "mesh_point_position", "as_mesh_points", "vertex_mesh_point", "bary_in_face"]
 
 _BARY_TOL = 1e-6
 
@@ -73,6 +73,68 @@ def mesh_point_position(V, F, p: MeshPoint) -> np.ndarray:
     V, F = check_mesh(V, F)
     f = as_index(p.face, F.shape[0], name="MeshPoint.face")
     return np.asarray(p.bary) @ V[F[f]]
+
+
+def bary_in_face(V, F, f: int, X) -> np.ndarray:
+    r"""Barycentric coordinates of a point on (or near) face ``f``, clipped to the triangle (§16.1.2).
+
+    Parameters
+    ----------
+    V : (n, 3) ndarray of float
+    F : (m, 3) ndarray of int
+    f : int
+        Face index.
+    X : (3,) array_like of float
+        A point on the face (a crossing, an end point of a piece of a curve).
+
+    Returns
+    -------
+    b : (3,) ndarray of float
+        Coordinates w.r.t. ``F[f]`` of the orthogonal projection of ``X`` onto
+        the plane of the face, negative entries set to 0 and renormalised to
+        sum to one (so ``MeshPoint(f, b)`` is valid for any ``X``).
+
+    Raises
+    ------
+    ValueError
+        ``V``, ``F`` not (n, 3) / (m, 3) arrays, ``f`` out of range, ``F[f]``
+        not indices into ``V``, non-finite ``X`` or corners.  Only the face
+        read is checked (the function is called once per curve point).
+
+    Notes
+    -----
+    With :math:`e_0 = B - A`, :math:`e_1 = C - A`, :math:`r = X - A` the normal
+    equations :math:`\begin{pmatrix} e_0\cdot e_0 & e_0\cdot e_1\\ e_0\cdot e_1 & e_1\cdot e_1\end{pmatrix}
+    \begin{pmatrix} v\\ w\end{pmatrix} = \begin{pmatrix} r\cdot e_0\\ r\cdot e_1\end{pmatrix}`
+    give :math:`b = (1 - v - w, v, w)` (C. Ericson, *Real-Time Collision
+    Detection*, §3.4); on a degenerate face the result is still a point of the
+    triangle.
+
+    Examples
+    --------
+    >>> V = np.array([[0., 0, 0], [1, 0, 0], [0, 1, 0]]); F = np.array([[0, 1, 2]])
+    >>> bary_in_face(V, F, 0, [0.25, 0.5, 0.1]).tolist()
+    [0.25, 0.25, 0.5]
+    """
+    V, F = np.asarray(V), np.asarray(F)
+    if V.ndim != 2 or V.shape[1] != 3 or F.ndim != 2 or F.shape[1] != 3 or not np.issubdtype(F.dtype, np.integer):
+        raise ValueError(f"V, F: expected (n, 3) float and (m, 3) int arrays, got shapes {V.shape}, {F.shape}")
+    f = as_index(f, F.shape[0], name="f")
+    idx = F[f]
+    if idx.min() < 0 or idx.max() >= V.shape[0]:
+        raise ValueError(f"F: face {f} = {idx.tolist()} has an index outside [0, {V.shape[0]})")
+    A, B, C = np.asarray(V[idx], dtype=float)
+    X = np.asarray(X, dtype=float)
+    if X.shape != (3,) or not (np.all(np.isfinite(X)) and np.all(np.isfinite(V[idx]))):
+        raise ValueError(f"X: expected a finite point of shape (3,) on a face with finite corners, got {X!r}")
+    e0, e1, r = B - A, C - A, X - A
+    d00, d01, d11 = e0 @ e0, e0 @ e1, e1 @ e1
+    d20, d21 = r @ e0, r @ e1
+    den = max(d00 * d11 - d01 ** 2, 1e-300)
+    v = (d11 * d20 - d01 * d21) / den
+    w = (d00 * d21 - d01 * d20) / den
+    b = np.clip(np.array([1 - v - w, v, w]), 0.0, None)
+    return b / b.sum()
 
 
 def as_mesh_points(sources, V, F, *, name: str = "sources"):
