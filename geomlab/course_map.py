@@ -89,7 +89,7 @@ CHAPTERS: tuple[Chapter, ...] = (
            "marching_explorer.MarchingSquaresExplorer"], 65),
     _c(5, "05-curves.ipynb", "Curves", (1,),
        "arc length, tangent and curvature of the parametric curves of §1.2", [
-           "curve_explorer.CurveExplorer"], 45),
+           "curve_explorer.CurveExplorer"], 60),
     _c(6, "06-discrete-curves.ipynb", "Discrete differential geometry of curves", (5,),
        "discrete tangents, length and turning-angle curvature mirror the smooth ones of §5", [
            "polygon_editor.PolygonEditor"], 40),
@@ -97,7 +97,7 @@ CHAPTERS: tuple[Chapter, ...] = (
        "normal curvature is the curvature (§5.4) of normal sections of the surface", [
            "surface_explorer.SurfaceExplorer"], 75),
     _c(8, "08-discrete-surfaces.ipynb", "Discrete differential geometry of surfaces", (2, 7),
-       "normals, areas and curvatures of §7 computed on the triangle meshes of §2", [], 50),
+       "normals, areas and curvatures of §7 computed on the triangle meshes of §2", [], 65),
     _c(9, "09-functions-on-surfaces.ipynb", "Functions on surfaces and the Laplace–Beltrami operator", (8,),
        "the cotangent Laplacian uses the angles and the Voronoi / mixed cells of §8", [], 80),
     _c(10, "10-smoothing.ipynb", "Smoothing and fairing", (6, 9),
