@@ -1,5 +1,5 @@
-"""Shared matplotlib plumbing for 2D widgets: a figure that is a live widget
-under ipympl (``%matplotlib widget``) and a PNG image otherwise, plus a
+"""Shared matplotlib plumbing for the 2D widgets (one for all of them): a figure that is a
+live widget under ipympl (``%matplotlib widget``) and a PNG image otherwise, plus a
 press/motion/release point dragger."""
 from __future__ import annotations
 
@@ -8,7 +8,31 @@ from typing import Callable
 
 import numpy as np
 
-__all__ = ["FigureView", "PointDragger"]
+__all__ = ["FigureView", "PointDragger", "ipympl_backend_active"]
+
+BACKENDS = ("auto", "ipympl", "agg")
+
+
+def ipympl_backend_active() -> bool:
+    """True when matplotlib's active backend is ipympl (``%matplotlib widget`` / ``ipympl``)."""
+    import matplotlib
+    b = matplotlib.get_backend().lower()
+    return "ipympl" in b or b == "widget"
+
+
+def _ipympl_canvas(fig, toolbar: bool):
+    """An ipympl canvas (an ipywidget) for ``fig``, without pyplot (no figure manager is
+    registered, so a later ``plt.show()`` does not show the widget's figure again)."""
+    from ipympl.backend_nbagg import Canvas, FigureManager
+    canvas = Canvas(fig)
+    FigureManager(canvas, 0)
+    canvas._closed = False                   # ipympl's flag "shown": the widget is displayed by its owner
+    canvas.header_visible = False
+    canvas.footer_visible = False
+    if not toolbar:
+        canvas.toolbar_visible = False
+    canvas.resizable = False
+    return canvas
 
 
 class FigureView:
@@ -18,41 +42,93 @@ class FigureView:
     incremental (``draw_idle``).  Under any other backend (inline, Agg in
     tests) the figure is rendered to PNG into an ``ipywidgets.Image`` on every
     :meth:`redraw`, so the widget still updates.
+
+    Parameters
+    ----------
+    figsize : (float, float)
+        Figure size in inches.
+    ncols : int, keyword-only
+        Number of axes side by side (``axes`` is one Axes for 1, an array otherwise).
+    width_ratios : sequence of float, optional, keyword-only
+        Relative widths of the axes.
+    gridspec : dict, optional, keyword-only
+        Further options of the grid (``left``, ``right``, ``bottom``, ``top``, ``wspace``).
+    backend : {"auto", "ipympl", "agg"}, keyword-only
+        ``"auto"``: an ipympl canvas when the active matplotlib backend is ipympl, else
+        Agg with a PNG view.  ``"ipympl"`` asks for the live canvas whatever the backend
+        (Agg if ipympl cannot be imported).
+    toolbar : bool, keyword-only
+        Show ipympl's toolbar (pan/zoom).
+    image_width : str, optional, keyword-only
+        CSS width of the PNG image (e.g. ``"810px"``).
+    lazy : bool, keyword-only
+        PNG view only: render on :meth:`redraw` only after :meth:`displayed` (or with
+        ``force=True``).  Nobody sees an undisplayed image, and a render costs ~50 ms.
+
+    Attributes
+    ----------
+    fig : matplotlib.figure.Figure
+    axes : Axes or ndarray of Axes
+    widget : ipympl Canvas or ipywidgets.Image
+    interactive : bool
+        True for the live ipympl canvas.
+    n_redraws : int
+        Number of :meth:`redraw` calls.
     """
 
-    def __init__(self, figsize=(6.0, 4.0), *, ncols: int = 1, width_ratios=None):
+    def __init__(self, figsize=(6.0, 4.0), *, ncols: int = 1, width_ratios=None, gridspec=None,
+                 backend: str = "auto", toolbar: bool = True, image_width=None, lazy: bool = False):
         import ipywidgets as W
-        import matplotlib.pyplot as plt
+        from matplotlib.figure import Figure
 
-        with plt.ioff():
-            self.fig = plt.figure(figsize=figsize)
-        self.axes = self.fig.subplots(1, ncols, gridspec_kw={"width_ratios": width_ratios}) if ncols > 1 \
-            else self.fig.add_subplot(111)
-        canvas = self.fig.canvas
-        self.interactive = isinstance(canvas, W.DOMWidget)
+        from .._validate import as_choice
+        as_choice(backend, BACKENDS, name="backend")
+        self.fig = Figure(figsize=figsize)
+        canvas = None
+        if backend == "ipympl" or (backend == "auto" and ipympl_backend_active()):
+            try:
+                canvas = _ipympl_canvas(self.fig, toolbar)
+            except Exception:            # ipympl missing or broken: fall back to Agg
+                canvas = None
+        if canvas is None:
+            from matplotlib.backends.backend_agg import FigureCanvasAgg
+            FigureCanvasAgg(self.fig)
+        kw = dict(gridspec or {})
+        if width_ratios is not None:
+            kw["width_ratios"] = width_ratios
+        if ncols > 1 or kw:
+            self.axes = self.fig.subplots(1, ncols, gridspec_kw=kw or None)
+        else:
+            self.axes = self.fig.add_subplot(111)
+        self.interactive = canvas is not None
         if self.interactive:
-            canvas.header_visible = False
-            canvas.footer_visible = False
-            canvas.resizable = False
             self.widget = canvas
         else:
-            self.widget = W.Image(format="png")
-            plt.close(self.fig)          # rendered by savefig only: pyplot need not keep it alive
+            self.widget = W.Image(format="png") if image_width is None else \
+                W.Image(format="png", layout=W.Layout(width=image_width))
+        self.lazy = lazy
+        self._displayed = False
         self.n_redraws = 0
 
-    def redraw(self) -> None:
-        """Show the current state of the figure."""
+    def displayed(self) -> None:
+        """Note that the view is on screen (a lazy PNG view renders from now on) and show it."""
+        self._displayed = True
+        self.redraw()
+
+    def redraw(self, *, force: bool = False) -> None:
+        """Show the current state of the figure (``draw_idle`` live, else a fresh PNG)."""
         self.n_redraws += 1
         if self.interactive:
             self.fig.canvas.draw_idle()
-        else:
+        elif force or not self.lazy or self._displayed:
             buf = io.BytesIO()
             self.fig.savefig(buf, format="png", dpi=72)
             self.widget.value = buf.getvalue()
 
     def close(self) -> None:
-        import matplotlib.pyplot as plt
-        plt.close(self.fig)
+        """Release the live canvas (a PNG view holds nothing to release)."""
+        if self.interactive:
+            self.widget.close()
 
 
 class PointDragger:
@@ -72,9 +148,10 @@ class PointDragger:
 
     Notes
     -----
-    A press picks the nearest point within ``radius`` pixels (ties: the lowest
-    index, so coincident points stay draggable one at a time).  Motion outside
-    the axes (``event.xdata is None``) is ignored; a release ends the drag.
+    A press of the left button picks the nearest point within ``radius`` pixels
+    (ties: the lowest index, so coincident points stay draggable one at a time);
+    presses while the toolbar's pan/zoom is active are left to the toolbar.  Motion
+    outside the axes (``event.xdata is None``) is ignored; a release ends the drag.
     """
 
     def __init__(self, ax, get_points: Callable[[], np.ndarray], on_move: Callable, *, radius: float = 10.0):
@@ -89,7 +166,21 @@ class PointDragger:
         """Pixel coordinates of the points (origin bottom-left of the figure)."""
         return self.ax.transData.transform(self.get_points())
 
-    def nearest(self, x_pixel: float, y_pixel: float) -> int | None:
+    def canvas_coords(self) -> np.ndarray:
+        """(k, 2) CSS pixel positions of the points, origin top-left of the canvas.
+
+        Display pixels divided by the canvas' device pixel ratio, y flipped: add the
+        bounding-box origin of the ``<canvas>`` element to get page coordinates.
+        """
+        fig = self.ax.figure
+        ratio = float(getattr(fig.canvas, "device_pixel_ratio", 1.0) or 1.0)
+        D = self.display_coords()
+        return np.c_[D[:, 0], fig.bbox.height - D[:, 1]] / ratio
+
+    def nearest(self, x_pixel, y_pixel) -> int | None:
+        """Index of the point nearest to a display position (within ``radius`` pixels), or None."""
+        if x_pixel is None or y_pixel is None or not np.isfinite([x_pixel, y_pixel]).all():
+            return None
         P = self.display_coords()
         if len(P) == 0:
             return None
@@ -98,14 +189,20 @@ class PointDragger:
         return i if d[i] <= self.radius else None
 
     def press(self, event) -> None:
-        if event.inaxes is not self.ax or event.x is None:
+        """``button_press_event``: start dragging the nearest point."""
+        if event.inaxes is not self.ax or event.x is None or getattr(event, "button", 1) not in (1, None):
             return
+        toolbar = getattr(self.ax.figure.canvas, "toolbar", None)
+        if toolbar is not None and getattr(toolbar, "mode", ""):
+            return                                 # pan/zoom active
         self.active = self.nearest(event.x, event.y)
 
     def motion(self, event) -> None:
-        if self.active is None or event.inaxes is not self.ax or event.xdata is None:
+        """``motion_notify_event``: move the dragged point (ignored outside the axes)."""
+        if self.active is None or event.inaxes is not self.ax or event.xdata is None or event.ydata is None:
             return
         self.on_move(self.active, (float(event.xdata), float(event.ydata)))
 
     def release(self, event) -> None:
+        """``button_release_event``: end the drag."""
         self.active = None

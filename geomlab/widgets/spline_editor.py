@@ -7,6 +7,8 @@ ipywidget and matplotlib's ``button_press_event`` / ``motion_notify_event`` /
 ``button_release_event`` handlers call :meth:`SplineEditor.move_point`, the same method
 tests call from Python.  Under any other backend (inline, Agg in tests) the editor
 still constructs; the figure is shown as a PNG that is refreshed on every update.
+The figure and the dragging are the 2D widgets' shared plumbing
+(:class:`geomlab.widgets._mpl.FigureView`, :class:`~geomlab.widgets._mpl.PointDragger`).
 
 For a browser test: :meth:`SplineEditor.control_point_canvas_coords` gives the CSS
 pixel position of every control point relative to the top-left corner of the canvas
@@ -14,12 +16,11 @@ element; pressing there and moving the mouse drags the point (state in ``editor.
 """
 from __future__ import annotations
 
-import io
-
 import numpy as np
 
 from .. import splines as S
 from .._validate import as_choice, as_nonnegative_int, as_points
+from ._mpl import FigureView, PointDragger
 from ._params import EventRefused, EventWidget, event, event_choice, event_index, event_number, event_point
 
 __all__ = ["SplineEditor", "MODES", "KNOT_TYPES"]
@@ -34,12 +35,6 @@ def _default_points(n=7):
     x = np.linspace(-1.0, 1.0, n)
     y = 0.6 * np.sin(2.4 * x + 0.4) + 0.25 * np.cos(5 * x)
     return np.c_[x, y]
-
-
-def _is_ipympl_backend() -> bool:
-    import matplotlib
-    b = matplotlib.get_backend().lower()
-    return "ipympl" in b or b == "widget"
 
 
 class SplineEditor(EventWidget):
@@ -82,6 +77,9 @@ class SplineEditor(EventWidget):
         Constraint at each join (Bezier-spline mode).
     widget : ipywidgets.VBox
         Controls, the figure and a status line.
+    plot : geomlab.widgets._mpl.FigureView
+        The figure (``fig``, axes ``ax`` and ``basis_ax``) and its widget ``view``: the
+        ipympl canvas, or a PNG rendered once the editor is displayed.
 
     Notes
     -----
@@ -127,10 +125,8 @@ class SplineEditor(EventWidget):
         as_choice(continuity, S.CONTINUITIES, name="continuity")
         self._default_continuity = continuity
         self.continuity = []
-        self._drag = None
         self._syncing = False
         self.n_updates = 0
-        self._shown = False
         self._build_figure(as_choice(backend, ("auto", "ipympl", "agg"), name="backend"))
         self._build_controls()
         self._restructure()
@@ -138,31 +134,12 @@ class SplineEditor(EventWidget):
 
     # ------------------------------------------------------------------ construction
     def _build_figure(self, backend):
-        from matplotlib.figure import Figure
-
-        self.fig = Figure(figsize=(9.0, 3.8))
-        use_ipympl = backend == "ipympl" or (backend == "auto" and _is_ipympl_backend())
-        self.interactive = False
-        if use_ipympl:
-            try:
-                from ipympl.backend_nbagg import Canvas, FigureManager
-                canvas = Canvas(self.fig)
-                FigureManager(canvas, 0)
-                canvas._closed = False
-                canvas.header_visible = False
-                canvas.footer_visible = False
-                canvas.toolbar_visible = False
-                canvas.resizable = False
-                self.interactive = True
-            except Exception:            # ipympl missing or broken: fall back to Agg
-                use_ipympl = False
-        if not use_ipympl:
-            from matplotlib.backends.backend_agg import FigureCanvasAgg
-            FigureCanvasAgg(self.fig)
-        gs = self.fig.add_gridspec(1, 2, width_ratios=[1.25, 1.0], left=0.06, right=0.98,
-                                   bottom=0.12, top=0.9, wspace=0.18)
-        self.ax = self.fig.add_subplot(gs[0])
-        self.basis_ax = self.fig.add_subplot(gs[1])
+        self.plot = FigureView((9.0, 3.8), ncols=2, width_ratios=[1.25, 1.0],
+                               gridspec=dict(left=0.06, right=0.98, bottom=0.12, top=0.9, wspace=0.18),
+                               backend=backend, toolbar=False, image_width="810px", lazy=True)
+        self.fig = self.plot.fig
+        self.ax, self.basis_ax = self.plot.axes
+        self.interactive = self.plot.interactive
         self.ax.set_aspect("equal", adjustable="box")
         self._set_limits()
         (self._curve,) = self.ax.plot([], [], "-", color="tab:blue", lw=2, zorder=3)
@@ -177,10 +154,7 @@ class SplineEditor(EventWidget):
         self.basis_ax.set_title("basis functions and knots", fontsize=9)
         self.basis_ax.tick_params(labelsize=7)
         self.ax.tick_params(labelsize=7)
-        canvas = self.fig.canvas
-        self._cids = [canvas.mpl_connect("button_press_event", self.handle_press),
-                      canvas.mpl_connect("motion_notify_event", self.handle_motion),
-                      canvas.mpl_connect("button_release_event", self.handle_release)]
+        self._dragger = PointDragger(self.ax, lambda: self.P, self.move_point, radius=_PICK_RADIUS)
 
     def _set_limits(self):
         lo, hi = self.P.min(0), self.P.max(0)
@@ -230,10 +204,7 @@ class SplineEditor(EventWidget):
         self.add_button.on_click(lambda _: self._safely(self.add_point))
         self.remove_button.on_click(lambda _: self._safely(self.remove_point))
         self.insert_button.on_click(lambda _: self._safely(self.insert_knot))
-        if self.interactive:
-            self.view = self.fig.canvas
-        else:
-            self.view = W.Image(format="png", layout=W.Layout(width="810px"))
+        self.view = self.plot.widget                 # the live canvas, or the PNG image
         self.widget = W.VBox([
             W.HBox([self.mode_dropdown, self.degree_slider, self.knot_dropdown]),
             W.HBox([self.t_slider, self.add_button, self.remove_button, self.insert_button]),
@@ -253,8 +224,7 @@ class SplineEditor(EventWidget):
 
     def _ipython_display_(self):
         from IPython.display import display
-        self._shown = True
-        self.redraw()
+        self.plot.displayed()
         display(self.widget)
 
     # ------------------------------------------------------------------ structure
@@ -412,12 +382,7 @@ class SplineEditor(EventWidget):
         The PNG fallback is rendered only once the editor has been displayed (or with
         ``force=True``): nobody sees an undisplayed image, and rendering costs ~50 ms.
         """
-        if self.interactive:
-            self.fig.canvas.draw_idle()
-        elif self._shown or force:
-            buf = io.BytesIO()
-            self.fig.savefig(buf, format="png", dpi=72)
-            self.view.value = buf.getvalue()
+        self.plot.redraw(force=force)
 
     def _update(self):
         self.update_artists()
@@ -630,7 +595,7 @@ class SplineEditor(EventWidget):
     # ------------------------------------------------------------------ mouse
     def control_point_display_coords(self) -> np.ndarray:
         """(n, 2) matplotlib display coordinates of the control points (pixels, origin bottom-left)."""
-        return self.ax.transData.transform(self.P)
+        return self._dragger.display_coords()
 
     def control_point_canvas_coords(self) -> np.ndarray:
         """(n, 2) CSS pixel positions of the control points, origin top-left of the canvas.
@@ -638,37 +603,28 @@ class SplineEditor(EventWidget):
         Display pixels divided by the canvas' device pixel ratio, y flipped: add the
         bounding-box origin of the ``<canvas>`` element to get page coordinates.
         """
-        ratio = float(getattr(self.fig.canvas, "device_pixel_ratio", 1.0) or 1.0)
-        D = self.control_point_display_coords()
-        return np.c_[D[:, 0], self.fig.bbox.height - D[:, 1]] / ratio
+        return self._dragger.canvas_coords()
 
     def pick(self, x_pixel, y_pixel):
         """Index of the control point nearest to a display position (within 12 px), or None.
 
         Ties (coincident points) resolve to the lowest index.
         """
-        if x_pixel is None or y_pixel is None or not np.isfinite([x_pixel, y_pixel]).all():
-            return None
-        D = self.control_point_display_coords()
-        d = np.hypot(D[:, 0] - x_pixel, D[:, 1] - y_pixel)
-        i = int(np.argmin(d))
-        return i if d[i] <= _PICK_RADIUS else None
+        return self._dragger.nearest(x_pixel, y_pixel)
+
+    @property
+    def _drag(self):
+        """The control point being dragged, or None."""
+        return self._dragger.active
 
     def handle_press(self, event) -> None:
         """matplotlib ``button_press_event``: start dragging the nearest control point."""
-        if event.inaxes is not self.ax or getattr(event, "button", 1) not in (1, None):
-            return
-        toolbar = getattr(self.fig.canvas, "toolbar", None)
-        if toolbar is not None and getattr(toolbar, "mode", ""):
-            return                                   # pan/zoom active
-        self._drag = self.pick(event.x, event.y)
+        self._dragger.press(event)
 
     def handle_motion(self, event) -> None:
         """matplotlib ``motion_notify_event``: move the dragged point (ignored outside the axes)."""
-        if self._drag is None or event.inaxes is not self.ax or event.xdata is None or event.ydata is None:
-            return
-        self.move_point(self._drag, (event.xdata, event.ydata))
+        self._dragger.motion(event)
 
     def handle_release(self, event) -> None:
         """matplotlib ``button_release_event``: end the drag."""
-        self._drag = None
+        self._dragger.release(event)
