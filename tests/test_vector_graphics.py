@@ -6,7 +6,7 @@ from scipy.spatial import Delaunay
 from geomlab import vector_graphics as vg
 from geomlab.geodesics.exact import ExactGeodesics
 from geomlab.meshgen import defect_nonmanifold_edge, icosphere
-from geomlab.meshpoint import MeshPoint
+from geomlab.meshpoint import MeshPoint, bary_in_face
 from geomlab.splines import bezier
 
 
@@ -56,7 +56,7 @@ def check_curve_on_mesh(cv, curve):
     n = len(curve.points)
     for j, f in enumerate(curve.faces):
         for X in (curve.positions[j], curve.positions[(j + 1) % n]):
-            b = vg._bary_in_face(V, F, int(f), X)
+            b = bary_in_face(V, F, int(f), X)
             assert np.linalg.norm(b @ V[F[f]] - X) < 1e-9
 
 

@@ -177,7 +177,7 @@ class VectorGraphicsWidget(EventWidget):
         if len(positions) == 0:
             return positions
         faces = np.array([p.face for p in curve_points])
-        return positions + 0.003 * self._diag * self.canvas._normals[faces]
+        return positions + 0.003 * self._diag * self.canvas.face_normals[faces]
 
     def _compute(self):
         cv, P, name = self.canvas, self.points, self.primitive
