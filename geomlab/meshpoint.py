@@ -117,16 +117,18 @@ def bary_in_face(V, F, f: int, X) -> np.ndarray:
     [0.25, 0.25, 0.5]
     """
     V, F = np.asarray(V), np.asarray(F)
-    if V.ndim != 2 or V.shape[1] != 3 or F.ndim != 2 or F.shape[1] != 3 or not np.issubdtype(F.dtype, np.integer):
+    if V.ndim != 2 or V.shape[1] != 3 or F.ndim != 2 or F.shape[1] != 3 or F.dtype.kind not in "iu":
         raise ValueError(f"V, F: expected (n, 3) float and (m, 3) int arrays, got shapes {V.shape}, {F.shape}")
     f = as_index(f, F.shape[0], name="f")
-    idx = F[f]
-    if idx.min() < 0 or idx.max() >= V.shape[0]:
-        raise ValueError(f"F: face {f} = {idx.tolist()} has an index outside [0, {V.shape[0]})")
-    A, B, C = np.asarray(V[idx], dtype=float)
+    i, j, k = F[f].tolist()
+    n = V.shape[0]
+    if not (0 <= i < n and 0 <= j < n and 0 <= k < n):
+        raise ValueError(f"F: face {f} = {[i, j, k]} has an index outside [0, {n})")
+    T = np.asarray(V[[i, j, k]], dtype=float)
     X = np.asarray(X, dtype=float)
-    if X.shape != (3,) or not (np.all(np.isfinite(X)) and np.all(np.isfinite(V[idx]))):
+    if X.shape != (3,) or not np.isfinite(T.sum() + X.sum()):
         raise ValueError(f"X: expected a finite point of shape (3,) on a face with finite corners, got {X!r}")
+    A, B, C = T
     e0, e1, r = B - A, C - A, X - A
     d00, d01, d11 = e0 @ e0, e0 @ e1, e1 @ e1
     d20, d21 = r @ e0, r @ e1

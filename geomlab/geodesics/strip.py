@@ -493,7 +493,8 @@ class StripGeodesics:
         F, n, m = self.F, self.V.shape[0], self.F.shape[0]
         v, w = as_index(v, n, name="v"), as_index(w, n, name="w")
         fa, fb = as_index(fa, m, name="fa"), as_index(fb, m, name="fb")
-        if v == w or v not in F[fa] or w not in F[fa] or v not in F[fb]:
+        ca = F[fa].tolist()
+        if v == w or v not in ca or w not in ca or v not in F[fb].tolist():
             raise ValueError(f"v, w, fa, fb: expected an edge ({v}, {w}) of face {fa} = {F[fa].tolist()} "
                              f"and a face {fb} = {F[fb].tolist()} around vertex {v}")
         nb = self.topology.neighbors
