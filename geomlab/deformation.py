@@ -601,11 +601,6 @@ def best_rotations(S):
     return Vm @ np.swapaxes(U, 1, 2)
 
 
-#: the old name, still imported by geomlab/exercises/ch12.py (edited by another change; tests/test_imports.py
-#: lists it as pending): remove once that module imports best_rotations
-_best_rotations = best_rotations
-
-
 def _local_step(V, X, I, J, w, n):
     e = V[I] - V[J]
     ep = X[I] - X[J]
