@@ -28,6 +28,7 @@ import scipy.sparse as sp
 from scipy.sparse import csgraph
 
 from ._validate import as_index, as_nonnegative_int, as_points, as_positive
+from .accel import compiled as _compiled, numba_available as _numba_available
 from .pointsets import NeighborSearch
 
 __all__ = ["fit_plane", "scatter_matrices", "pca_normals", "orient_normals", "orient_towards"]
@@ -92,24 +93,117 @@ def _neighbourhoods(P, k, radius):
     return order, idx, counts
 
 
-def _scatter(P, k, radius):
+def _check_counts(order, counts, d):
+    if counts is not None and counts.min() < d:
+        bad = int(np.argmin(counts[np.argsort(order)]))        # first such point in the input order
+        raise ValueError(f"radius: the ball around point {bad} holds only {counts.min()} point(s); "
+                         f"expected at least {d} (increase radius)")
+
+
+def _scatter(P, k, radius, neighbourhoods=None):
     """``order``, centroids and scatter matrices in the spatial order of :func:`_neighbourhoods`."""
-    order, idx, counts = _neighbourhoods(P, k, radius)
+    order, idx, counts = _neighbourhoods(P, k, radius) if neighbourhoods is None else neighbourhoods
+    _check_counts(order, counts, P.shape[1])
     Q = P[order]
+    d = P.shape[1]
     if counts is None:
         Xn = Q[idx]                                        # (n, k, d)
         m = Xn.mean(axis=1)
         Y = Xn - m[:, None, :]
     else:
-        if counts.min() < P.shape[1]:
-            bad = int(np.argmin(counts[np.argsort(order)]))        # first such point in the input order
-            raise ValueError(f"radius: the ball around point {bad} holds only {counts.min()} point(s); "
-                             f"expected at least {P.shape[1]} (increase radius)")
         mask = (idx >= 0)[:, :, None]
         Xn = np.where(mask, Q[np.maximum(idx, 0)], 0.0)
         m = Xn.sum(axis=1) / counts[:, None]
         Y = np.where(mask, Xn - m[:, None, :], 0.0)
-    return order, m, np.einsum("nki,nkj->nij", Y, Y)
+    Yc = [np.ascontiguousarray(Y[:, :, i]) for i in range(d)]        # (n, k) per coordinate
+    S = np.empty((len(P), d, d))
+    for i in range(d):                                  # the d (d + 1) / 2 distinct entries (einsum is 10x slower)
+        for j in range(i, d):
+            S[:, i, j] = S[:, j, i] = np.einsum("nk,nk->n", Yc[i], Yc[j])
+    return order, m, S
+
+
+def _pca_kernel(Q, idx, counts, N, var):
+    r"""Centroid, scatter matrix and its smallest eigenpair for every neighbourhood, in 3D (numba).
+
+    Row ``r`` of ``idx`` (the first ``counts[r]`` entries) indexes ``Q``; ``N[r]`` gets the unit
+    eigenvector of the smallest eigenvalue of :math:`S = \sum (x - m)(x - m)^T` and ``var[r]`` the
+    surface variation.  The 3x3 symmetric eigenproblem by cyclic Jacobi rotations on scalars
+    (Numerical Recipes' update: :math:`a_{pp} \leftarrow a_{pp} - t a_{pq}`, ...; quadratic
+    convergence, stopped when the off-diagonal part is below ``1e-18`` of the diagonal): the
+    eigenpairs of LAPACK's ``eigh`` to rounding.
+    """
+    for r in range(idx.shape[0]):
+        n = counts[r]
+        mx = my = mz = 0.0
+        for k in range(n):
+            j = idx[r, k]
+            mx += Q[j, 0]
+            my += Q[j, 1]
+            mz += Q[j, 2]
+        mx, my, mz = mx / n, my / n, mz / n
+        a00 = a01 = a02 = a11 = a12 = a22 = 0.0
+        for k in range(n):
+            j = idx[r, k]
+            x, y, z = Q[j, 0] - mx, Q[j, 1] - my, Q[j, 2] - mz
+            a00 += x * x
+            a01 += x * y
+            a02 += x * z
+            a11 += y * y
+            a12 += y * z
+            a22 += z * z
+        v00, v01, v02, v10, v11, v12, v20, v21, v22 = 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0
+        for _ in range(32):
+            if a01 * a01 + a02 * a02 + a12 * a12 <= 1e-36 * (a00 * a00 + a11 * a11 + a22 * a22):
+                break
+            if a01 != 0.0:                    # rotation in the (0, 1) plane
+                theta = (a11 - a00) / (2.0 * a01)
+                t = 0.5 / theta if abs(theta) > 1e150 else 1.0 / (abs(theta) + np.sqrt(theta * theta + 1.0))
+                if theta < 0 and abs(theta) <= 1e150:
+                    t = -t
+                c = 1.0 / np.sqrt(t * t + 1.0)
+                s = t * c
+                a00, a11 = a00 - t * a01, a11 + t * a01
+                a01 = 0.0
+                a02, a12 = c * a02 - s * a12, s * a02 + c * a12
+                v00, v01 = c * v00 - s * v01, s * v00 + c * v01
+                v10, v11 = c * v10 - s * v11, s * v10 + c * v11
+                v20, v21 = c * v20 - s * v21, s * v20 + c * v21
+            if a02 != 0.0:                    # rotation in the (0, 2) plane
+                theta = (a22 - a00) / (2.0 * a02)
+                t = 0.5 / theta if abs(theta) > 1e150 else 1.0 / (abs(theta) + np.sqrt(theta * theta + 1.0))
+                if theta < 0 and abs(theta) <= 1e150:
+                    t = -t
+                c = 1.0 / np.sqrt(t * t + 1.0)
+                s = t * c
+                a00, a22 = a00 - t * a02, a22 + t * a02
+                a02 = 0.0
+                a01, a12 = c * a01 - s * a12, s * a01 + c * a12
+                v00, v02 = c * v00 - s * v02, s * v00 + c * v02
+                v10, v12 = c * v10 - s * v12, s * v10 + c * v12
+                v20, v22 = c * v20 - s * v22, s * v20 + c * v22
+            if a12 != 0.0:                    # rotation in the (1, 2) plane
+                theta = (a22 - a11) / (2.0 * a12)
+                t = 0.5 / theta if abs(theta) > 1e150 else 1.0 / (abs(theta) + np.sqrt(theta * theta + 1.0))
+                if theta < 0 and abs(theta) <= 1e150:
+                    t = -t
+                c = 1.0 / np.sqrt(t * t + 1.0)
+                s = t * c
+                a11, a22 = a11 - t * a12, a22 + t * a12
+                a12 = 0.0
+                a01, a02 = c * a01 - s * a02, s * a01 + c * a02
+                v01, v02 = c * v01 - s * v02, s * v01 + c * v02
+                v11, v12 = c * v11 - s * v12, s * v11 + c * v12
+                v21, v22 = c * v21 - s * v22, s * v21 + c * v22
+        lam, x, y, z = a00, v00, v10, v20
+        if a11 < lam:
+            lam, x, y, z = a11, v01, v11, v21
+        if a22 < lam:
+            lam, x, y, z = a22, v02, v12, v22
+        nrm = np.sqrt(x * x + y * y + z * z)
+        N[r, 0], N[r, 1], N[r, 2] = x / nrm, y / nrm, z / nrm
+        tot = max(a00, 0.0) + max(a11, 0.0) + max(a22, 0.0)
+        var[r] = max(lam, 0.0) / tot if tot > 0 else 0.0
 
 
 def scatter_matrices(P, *, k: int | None = None, radius: float | None = None):
@@ -165,11 +259,20 @@ def pca_normals(P, *, k: int | None = 12, radius: float | None = None):
     if radius is not None:
         k = None
     P = as_points(P, name="P")
-    order, _, S = _scatter(P, k, radius)                   # in the kd-tree's spatial order
+    nb = _neighbourhoods(P, k, radius)                     # in the kd-tree's spatial order
+    N, variation = np.empty((len(P), P.shape[1])), np.empty(len(P))
+    order, idx, counts = nb
+    if P.shape[1] == 3 and _numba_available():             # one compiled pass: scatter and its eigenpair
+        _check_counts(order, counts, 3)
+        Nr, vr = np.empty((len(P), 3)), np.empty(len(P))
+        cnt = np.full(len(P), idx.shape[1], dtype=np.int64) if counts is None else counts.astype(np.int64)
+        _compiled(_pca_kernel)(P[order], np.ascontiguousarray(idx, dtype=np.int64), cnt, Nr, vr)
+        N[order], variation[order] = Nr, vr
+        return N, variation
+    _, _, S = _scatter(P, k, radius, nb)
     lam, vec = np.linalg.eigh(S)                           # batched, ascending
     lam = np.clip(lam, 0.0, None)
     tot = lam.sum(axis=1)
-    N, variation = np.empty((len(P), P.shape[1])), np.empty(len(P))
     N[order] = vec[:, :, 0]
     variation[order] = np.divide(lam[:, 0], tot, out=np.zeros_like(tot), where=tot > 0)
     return N, variation

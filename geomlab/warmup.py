@@ -1,7 +1,7 @@
 """Compile the numba kernels once, into numba's on-disk cache (run by ``course.py`` after installing).
 
 The compiled kernels (graph searches, fast marching, exact geodesics, intrinsic Delaunay flips,
-the discrete geodesic graph) are built with ``numba.njit(cache=True)``: the first call on a machine compiles
+the discrete geodesic graph, PCA normals) are built with ``numba.njit(cache=True)``: the first call on a machine compiles
 them (about half a minute in all on 2 cores) and every later process loads them from the cache in
 about a second.  Running this once at set-up time keeps that half minute out of the first
 notebook that needs a kernel, so that every notebook stays within its 30 s budget.
@@ -36,6 +36,7 @@ def warm_up(log=print) -> list[str]:
     from .geodesics.dgg import DiscreteGeodesicGraph
     from .geodesics.fast_marching import FastMarching
     from .intrinsic import intrinsic_delaunay
+    from .normal_estimation import pca_normals
 
     V, F = meshgen.icosphere(1)
     Vd, Fd = meshgen.disk(4, 12)                    # obtuse angles: the unfolding kernel runs too
@@ -46,6 +47,7 @@ def warm_up(log=print) -> list[str]:
         "exact geodesics": lambda: ExactGeodesics(V, F, method="compiled").propagate([0]),
         "intrinsic Delaunay": lambda: intrinsic_delaunay(V, F, method="compiled"),
         "discrete geodesic graph": lambda: DiscreteGeodesicGraph(V, F, eps=0.1, method="compiled"),
+        "PCA normals": lambda: pca_normals(V, k=6),
     }
     done = []
     for name, step in steps.items():

@@ -124,3 +124,21 @@ def test_pca_normals_match_the_per_point_reference(kw):
     assert m.shape == (400, 3) and S.shape == (400, 3, 3)
     np.testing.assert_allclose(m[17], X[np.argsort(np.linalg.norm(X - X[17], axis=1))[:10]].mean(axis=0)
                                if kw["k"] else X[np.linalg.norm(X - X[17], axis=1) <= 0.35].mean(axis=0))
+
+
+@pytest.mark.parametrize("kw", [dict(k=16), dict(k=None, radius=0.3)])
+def test_compiled_pca_kernel_matches_lapack(monkeypatch, kw):
+    """The compiled pass (scatter + 3x3 Jacobi) gives LAPACK eigh's normals and variations to rounding."""
+    pytest.importorskip("numba")
+    import geomlab.normal_estimation as ne
+    rng = np.random.default_rng(3)
+    X = np.vstack([sphere_points(600, seed=7, noise=0.01),
+                   np.c_[rng.random((200, 2)) + 3.0, np.zeros(200)],             # exactly planar: lambda_0 = 0
+                   np.c_[np.linspace(5, 6, 50), np.zeros(50), np.zeros(50)] + rng.normal(0, 1e-3, (50, 3))])
+    N, var = pca_normals(X, **kw)
+    monkeypatch.setattr(ne, "_numba_available", lambda: False)
+    N0, var0 = pca_normals(X, **kw)
+    np.testing.assert_allclose(np.abs(np.einsum("ij,ij->i", N, N0)), 1.0, atol=1e-9)
+    np.testing.assert_allclose(var, var0, atol=1e-12)
+    np.testing.assert_allclose(np.linalg.norm(N, axis=1), 1.0, atol=1e-14)
+    assert np.abs(N[600:800, 2]).min() > 1 - 1e-12                              # the plane's normal is z
