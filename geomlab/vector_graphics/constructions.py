@@ -26,9 +26,7 @@ def _side_test(cv: CanvasBase, base: MeshCurve, side: int):
     """Vectorised test 'x lies on the ``side`` (+1 left / -1 right) of the base at its midpoint'."""
     m = base.point_at(0.5, cv.V, cv.F)
     M = cv.position(m)
-    L = base.piece_lengths
-    cum = np.concatenate([[0], np.cumsum(L)])
-    j = int(np.clip(np.searchsorted(cum, 0.5 * cum[-1], side="right") - 1, 0, len(L) - 1))
+    j, _ = base.piece_at(0.5)
     t = base.positions[j + 1] - base.positions[j]
     n = cv.face_normals[int(base.faces[j])]
 
@@ -159,9 +157,7 @@ def isosceles_triangle(V, F, p1, p2, *, leg=None, height=None, side: int = 1,
         h = as_positive(height, name="height")
         base = segment(cv, a, b)
         m = base.point_at(0.5, cv.V, cv.F)
-        L = base.piece_lengths
-        cum = np.concatenate([[0], np.cumsum(L)])
-        j = int(np.clip(np.searchsorted(cum, 0.5 * cum[-1], side="right") - 1, 0, len(L) - 1))
+        j, _ = base.piece_at(0.5)
         f = int(base.faces[j])
         t = base.positions[j + 1] - base.positions[j]
         m = MeshPoint(f, tuple(bary_in_face(cv.V, cv.F, f, cv.position(m))))

@@ -254,15 +254,24 @@ class MeshCurve:
         """Total length (arc length on the surface)."""
         return float(self.piece_lengths.sum())
 
-    def point_at(self, fraction: float, V, F) -> MeshPoint:
-        """The mesh point at ``fraction`` of the arc length (clamped to [0, 1]) of an open curve."""
+    def piece_at(self, fraction: float) -> tuple:
+        """``(j, t)``: the piece at ``fraction`` of the arc length (clamped to [0, 1]) and the parameter in it.
+
+        Piece ``j`` runs from point ``j`` to point ``j + 1``; ``(0, 0.0)`` for a curve of length 0.
+        """
         L = self.piece_lengths
         cum = np.concatenate([[0.0], np.cumsum(L)])
         s = float(np.clip(fraction, 0.0, 1.0)) * cum[-1]
         if len(L) == 0 or cum[-1] == 0:
-            return self.points[0]
+            return 0, 0.0
         j = int(np.clip(np.searchsorted(cum, s, side="right") - 1, 0, len(L) - 1))
-        t = 0.0 if L[j] == 0 else (s - cum[j]) / L[j]
+        return j, (0.0 if L[j] == 0 else (s - cum[j]) / L[j])
+
+    def point_at(self, fraction: float, V, F) -> MeshPoint:
+        """The mesh point at ``fraction`` of the arc length (clamped to [0, 1]) of an open curve."""
+        if len(self.points) < 2 or self.length == 0:
+            return self.points[0]
+        j, t = self.piece_at(fraction)
         X = (1 - t) * self.positions[j] + t * self.positions[(j + 1) % len(self.points)]
         f = int(self.faces[j])
         return MeshPoint(f, tuple(bary_in_face(V, F, f, X)))
