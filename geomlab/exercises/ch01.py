@@ -6,6 +6,11 @@ Core: inside/outside and distance for a CSG combination of implicit
 spheres (§1.1 queries on a §1.3 shape), and brute-force k nearest neighbours
 of many queries with a stated tie rule (§1.1).
 
+References
+----------
+J. Bloomenthal (ed.), *Introduction to Implicit Surfaces*, Morgan Kaufmann 1997 (CSG, distance
+estimates); A. Ricci, "A constructive geometry for computer graphics", Comput. J. 16(2), 1973 (min/max CSG).
+
 Examples
 --------
 >>> import numpy as np

@@ -6,6 +6,11 @@ Core: build the half-edge arrays ``next, twin, vertex, face`` (boundary
 half-edges included) from ``F`` (§2.3.4), and flip an edge on those arrays
 (§2.2.3), both checked by relations rather than by one numbering.
 
+References
+----------
+M. Botsch, L. Kobbelt, M. Pauly, P. Alliez, B. Lévy, *Polygon Mesh Processing*, AK Peters 2010, §2.2
+(half-edge data structures) and §2.3 (edge flips).
+
 Examples
 --------
 >>> from geomlab.mesh import euler_characteristic

@@ -7,6 +7,12 @@ neighbourhoods (§3.1), and the full pipeline of Hoppe et al. (1992): PCA
 normals, the Riemannian graph, its minimum spanning tree and the propagation
 (§3), checked per point up to one sign per connected component.
 
+References
+----------
+H. Hoppe, T. DeRose, T. Duchamp, J. McDonald, W. Stuetzle, "Surface reconstruction from unorganized
+points", SIGGRAPH 1992; M. Pauly, M. Gross, L. Kobbelt, "Efficient simplification of point-sampled
+surfaces", IEEE Visualization 2002 (surface variation).
+
 Examples
 --------
 >>> import numpy as np

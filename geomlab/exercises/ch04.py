@@ -6,6 +6,11 @@ Core: marching squares on a whole grid (16 cases, the saddles resolved by one
 stated rule, §4.3.1), and the RBF fit of the off-surface constraints with the
 linear polynomial term (§4.1.2).
 
+References
+----------
+W. E. Lorensen, H. E. Cline, "Marching cubes", SIGGRAPH 1987; J. C. Carr et al., "Reconstruction and
+representation of 3D objects with radial basis functions", SIGGRAPH 2001 (the polynomial term).
+
 Examples
 --------
 >>> r = check_case_index(lambda v, level: int(sum(1 << c for c in range(4) if v[c] < level)))
