@@ -1,3 +1,5 @@
+import dataclasses
+
 import numpy as np
 
 from geomlab.exercises import ch03
@@ -121,19 +123,24 @@ def _pipeline(P, k, *, tree="mst", eps=1e-9, against_original=False, first_compo
 
 def test_oriented_normals_solution_and_wrong_answers():
     assert ch03.check_oriented_normals(sol.my_oriented_normals, hidden=True)
-    assert ch03.check_oriented_normals(lambda P, k: -_pipeline(P, k))          # one global sign is free
+    # _pipeline builds its tree with scipy.sparse.csgraph, which the exercise forbids (the student writes
+    # the tree): caught as such; the wrong variants below are judged on their answers, with csgraph allowed
+    r = ch03.check_oriented_normals(lambda P, k: _pipeline(P, k))
+    assert not r and r.forbidden_calls == ("scipy.sparse.csgraph",) and r.cases_passed == r.n_cases
+    check = dataclasses.replace(ch03.ORIENTED_NORMALS, forbids=()).check
+    assert check(lambda P, k: -_pipeline(P, k))                               # one global sign is free
 
     r = wrong(ch03.check_oriented_normals(lambda P, k: sol.my_pca_normals(P, k)[0]), "oriented_normals")
     assert r.points == 0 and "against the rest" in r.message                  # PCA alone: random signs
-    r = wrong(ch03.check_oriented_normals(lambda P, k: _pipeline(P, k, tree="bfs")), "oriented_normals")
+    r = wrong(check(lambda P, k: _pipeline(P, k, tree="bfs")), "oriented_normals")
     assert 0 < r.points < 4 and not r.outcomes[5].passed                      # a BFS tree of the graph, no MST
     assert "sparse thin torus" in r.outcomes[5].label
-    r = wrong(ch03.check_oriented_normals(lambda P, k: _pipeline(P, k, against_original=True)), "oriented_normals")
+    r = wrong(check(lambda P, k: _pipeline(P, k, against_original=True)), "oriented_normals")
     assert r.points < 4 and "against the rest" in r.message                   # compares with the unflipped parent
-    r = wrong(ch03.check_oriented_normals(lambda P, k: _pipeline(P, k, first_component_only=True)),
+    r = wrong(check(lambda P, k: _pipeline(P, k, first_component_only=True)),
               "oriented_normals")
     assert 0 < r.points < 4 and "two spheres" in r.message and "component 1 of 2" in r.message
-    r = wrong(ch03.check_oriented_normals(lambda P, k: _pipeline(P, k, eps=0.0)), "oriented_normals")
+    r = wrong(check(lambda P, k: _pipeline(P, k, eps=0.0)), "oriented_normals")
     assert 0 < r.points < 4 and "box surface" in r.message                    # zero costs drop the edges
 
 

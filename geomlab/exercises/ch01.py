@@ -290,7 +290,8 @@ KNN_BRUTE_FORCE = Exercise(
             r"ascending along each row, ``idx`` (q, k) int their indices into P; **ties** (equal distances) "
             r"list the **smaller index first**. A query that is a point of P finds itself (distance 0).",
     reference=_ref_knn_brute_force, make_cases=_knn_bf_cases, compare=_compare_knn,
-    reimplements=("geomlab.pointsets.knn", "geomlab.pointsets.NeighborSearch", "geomlab.pointsets.ball"))
+    reimplements=("geomlab.pointsets.knn", "geomlab.pointsets.NeighborSearch", "geomlab.pointsets.ball"),
+    forbids=("scipy.spatial",))
 
 
 EXERCISES = (SPHERE_NORMAL, IMPLICIT_TORUS, KNN, SMOOTH_UNION, CSG, KNN_BRUTE_FORCE)

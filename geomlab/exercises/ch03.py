@@ -321,7 +321,8 @@ ORIENTED_NORMALS = Exercise(
     reference=_ref_oriented_normals, make_cases=_oriented_cases, compare=_compare_oriented,
     reimplements=("geomlab.normal_estimation.pca_normals", "geomlab.normal_estimation.orient_normals",
                   "geomlab.normal_estimation.scatter_matrices", "geomlab.normal_estimation.fit_plane",
-                  "geomlab.normal_estimation.orient_towards"))
+                  "geomlab.normal_estimation.orient_towards"),
+    forbids=("scipy.sparse.csgraph",))
 
 
 EXERCISES = (CENTROID_AND_SCATTER, PLANE_NORMAL, PROPAGATION, PCA_NORMALS, ORIENTED_NORMALS)

@@ -4,9 +4,10 @@ Each ``my_…`` function has the name of the notebook's stub.  They use numpy
 and scipy only, never the geomlab function an exercise re-implements
 (``tests/test_exercise_registry.py`` checks that).
 """
+import heapq
+
 import numpy as np
 import scipy.sparse as sp
-from scipy.sparse import csgraph
 from scipy.spatial import cKDTree
 
 
@@ -51,15 +52,26 @@ def my_oriented_normals(P, k):
     rows, cols = np.repeat(np.arange(n), k), idx[:, 1:].ravel()
     cost = 1.0 - np.abs(np.einsum("ij,ij->i", N[rows], N[cols])) + 1e-9
     G = sp.coo_matrix((cost, (rows, cols)), shape=(n, n)).tocsr()
-    G = G.maximum(G.T)                                    # the Riemannian graph (symmetric)
-    T = csgraph.minimum_spanning_tree(G)
-    T = T + T.T
-    n_comp, labels = csgraph.connected_components(T, directed=False)
+    G = G.maximum(G.T).tocsr()                            # the Riemannian graph (symmetric)
+    # Prim's algorithm grows the minimum spanning tree from the smallest unvisited index of each
+    # component; a vertex joins the tree through its cheapest edge (u, v) and is flipped to agree with u
     out = N.copy()
-    for c in range(n_comp):
-        root = int(np.flatnonzero(labels == c)[0])
-        order, pred = csgraph.breadth_first_order(T, root, directed=False)
-        for v in order[1:]:                               # parents come before their children
-            if out[pred[v]] @ out[v] < 0:
+    visited = np.zeros(n, dtype=bool)
+    for root in range(n):
+        if visited[root]:
+            continue
+        visited[root] = True
+        heap = [(G.data[e], root, int(G.indices[e])) for e in range(G.indptr[root], G.indptr[root + 1])]
+        heapq.heapify(heap)
+        while heap:
+            _, u, v = heapq.heappop(heap)
+            if visited[v]:
+                continue
+            visited[v] = True
+            if out[u] @ out[v] < 0:
                 out[v] = -out[v]
+            for e in range(G.indptr[v], G.indptr[v + 1]):
+                w = int(G.indices[e])
+                if not visited[w]:
+                    heapq.heappush(heap, (G.data[e], v, w))
     return out
