@@ -244,7 +244,8 @@ STRAIGHTEST_GEODESIC = Exercise(
             r"of 1e-3 of a vertex (no vertex rule is needed).  Points compared within 1e-7.",
     reference=_trace_reference, make_cases=_straightest_cases, compare=_compare_polyline,
     reimplements=("geomlab.geodesics.tracing.trace", "geomlab.geodesics.tracing.Tracer",
-                  "geomlab.geodesics.tracing.exponential_map", "geomlab.geodesics.strip.unfold_strip"))
+                  "geomlab.geodesics.tracing.exponential_map", "geomlab.geodesics.strip.unfold_strip",
+                  "geomlab.geodesics.strip.StripGeodesics"))
 
 
 # ----------------------------------------------------------------------------- core: unfolding a 1-ring

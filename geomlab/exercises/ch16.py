@@ -284,7 +284,8 @@ GEODESIC_DE_CASTELJAU = Exercise(
             r"to 1e-9 (the same midpoints, computed by the same code).",
     reference=_casteljau_ref, make_cases=_casteljau_cases, compare=allclose(atol=1e-9, rtol=0.0),
     prepare=_as_positions,
-    reimplements=("geomlab.vector_graphics.geodesic_bezier", "geomlab.vector_graphics.SurfaceCanvas.bezier"))
+    reimplements=("geomlab.vector_graphics.geodesic_bezier", "geomlab.vector_graphics.SurfaceCanvas.bezier",
+                  "geomlab.vector_graphics.bezier.bezier"))
 
 
 # ----------------------------------------------------------------------------- core: geodesic circle
@@ -403,7 +404,8 @@ GEODESIC_CIRCLE = Exercise(
     reference=_circle_ref, make_cases=_circle_cases, compare=_same_segments(1e-9), prepare=_segments_out,
     reimplements=("geomlab.vector_graphics.distance_isolines", "geomlab.vector_graphics.geodesic_circle",
                   "geomlab.vector_graphics.circle_through_points", "geomlab.vector_graphics.SurfaceCanvas.circle",
-                  "geomlab.vector_graphics.SurfaceCanvas.circle_through", "geomlab.geodesics.compare.isolines"))
+                  "geomlab.vector_graphics.SurfaceCanvas.circle_through", "geomlab.geodesics.compare.isolines",
+                  "geomlab.vector_graphics.circles.circle", "geomlab.vector_graphics.circles.circle_through"))
 
 EXERCISES = (MESH_POINT_POSITION, AGREEMENT_POINT, SPHERICAL_EXCESS, MIDPOINT_SPLIT,
              GEODESIC_DE_CASTELJAU, GEODESIC_CIRCLE)
