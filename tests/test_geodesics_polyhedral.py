@@ -193,6 +193,10 @@ def test_one_mesh_topology_for_the_solvers_tracing_and_chapter_16():
     f, i = np.nonzero(T.neighbors >= 0)                                  # the neighbour shares that edge
     g = T.neighbors[f, i]
     assert np.all((T.face_edges[f, i][:, None] == T.face_edges[g]).sum(axis=1) == 1) and np.all(f != g)
+    for v in (0, 7, len(V) - 1):                                         # corners at each vertex (CSR)
+        k = slice(T.corner_ptr[v], T.corner_ptr[v + 1])
+        np.testing.assert_array_equal(T.vertex_faces(v), np.flatnonzero((F == v).any(axis=1)))
+        assert np.all(F[T.corner_face[k], T.corner_index[k]] == v)
     # any mesh with manifold=False: the first two faces of a fin edge, its face count
     Vn, Fn = defect_nonmanifold_edge()
     Tn = MeshTopology(Fn, len(Vn), manifold=False)

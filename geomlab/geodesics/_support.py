@@ -106,6 +106,10 @@ class MeshTopology:
         (``-1`` and 0 for unreferenced vertices).
     labels : (n,) int64
         Connected component of each vertex through the edges (computed on first use).
+    corner_ptr, corner_face, corner_index : (n + 1,), (3m,), (3m,) int64
+        The corners at each vertex as a CSR list (computed on first use): the corners of
+        vertex ``v`` are ``corner_face[k], corner_index[k]`` for ``k`` in
+        ``range(corner_ptr[v], corner_ptr[v + 1])``, faces in increasing order.
     h : float or None
         Mean edge length when ``V`` was given (the solvers' length scale).
 
@@ -178,6 +182,21 @@ class MeshTopology:
         A = sp.coo_matrix((np.ones(2 * len(E)), (np.r_[E[:, 0], E[:, 1]], np.r_[E[:, 1], E[:, 0]])),
                           shape=(n, n))
         return connected_components(A, directed=False)[1]
+
+    @cached_property
+    def _corners(self):
+        order = np.argsort(self.F.ravel(), kind="stable")
+        ptr = np.concatenate([[0], np.cumsum(np.bincount(self.F.ravel(), minlength=self.n))]).astype(np.int64)
+        return ptr, (order // 3).astype(np.int64), (order % 3).astype(np.int64)
+
+    corner_ptr = property(lambda self: self._corners[0], doc="CSR pointers of the corners at each vertex")
+    corner_face = property(lambda self: self._corners[1], doc="the face of each corner, vertex by vertex")
+    corner_index = property(lambda self: self._corners[2], doc="the corner (0, 1, 2) within that face")
+
+    def vertex_faces(self, v) -> np.ndarray:
+        """The faces (k,) containing vertex ``v``, in increasing order."""
+        v = as_index(v, self.n, name="v")
+        return self.corner_face[self.corner_ptr[v]:self.corner_ptr[v + 1]]
 
     def fan(self, v):
         """Ordered faces around vertex ``v`` (a manifold vertex).

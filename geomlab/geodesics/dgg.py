@@ -409,11 +409,8 @@ class DiscreteGeodesicGraph:
                       for i in range(3)], axis=1)
         # the face across each edge; -1 on a boundary or non-manifold edge (the windows stop there)
         nbr = np.where(topo.count[topo.face_edges] == 2, topo.neighbors, -1)
-        corners = np.argsort(F.ravel(), kind="stable")
-        vptr = np.concatenate([[0], np.cumsum(np.bincount(F.ravel(), minlength=n))]).astype(np.int64)
         src, dst, w, trunc = _kernel("_direct_kernel", method)(
-            F, nbr, L, vptr, (corners // 3).astype(np.int64),
-            (corners % 3).astype(np.int64), eps, float(R), adaptive, max_windows)
+            F, nbr, L, topo.corner_ptr, topo.corner_face, topo.corner_index, eps, float(R), adaptive, max_windows)
         self.truncated = int(trunc)
         # symmetric candidates (the shorter of the two directions), rows sorted by weight
         a, b, ww = np.r_[src, dst], np.r_[dst, src], np.r_[w, w]

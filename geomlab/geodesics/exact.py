@@ -399,9 +399,7 @@ class ExactGeodesics:
                 rec_i[es, k, j, 0], rec_i[es, k, j, 1] = et, nxt
         self._rec_q, self._rec_f, self._rec_i = rec_q, rec_f, rec_i
         # faces around each vertex (CSR) for pseudo-source emission and back-tracing
-        order = np.argsort(F.ravel(), kind="stable")
-        self._vf_ptr = np.concatenate([[0], np.cumsum(np.bincount(F.ravel(), minlength=self.n))]).astype(np.int64)
-        self._vf_face_arr, self._vf_corner_arr = order // 3, order % 3
+        self._vf_ptr, self._vf_face_arr, self._vf_corner_arr = topo.corner_ptr, topo.corner_face, topo.corner_index
         # apexes of zero-area "cap" faces: a vertex lying on the opposite edge (back-tracing may pass there)
         C = V[F]
         height = np.linalg.norm(np.cross(C[:, 1] - C[:, 0], C[:, 2] - C[:, 0]), axis=1)[:, None] / \
