@@ -77,50 +77,50 @@ def _c(n, file, title, requires, why, widgets, reading):
 #: the chapters; prerequisites justified from the course notes (the ``why``)
 CHAPTERS: tuple[Chapter, ...] = (
     _c(1, "01-shape-representation.ipynb", "Shape representation", (), "none, the starting point", [
-        "implicit_explorer.ImplicitExplorer"], 65),
+        "implicit_explorer.ImplicitExplorer"], 55),
     _c(2, "02-meshes.ipynb", "Geometric meshes", (1,),
        "a mesh is a piecewise-linear surface sampled from the representations of §1", [
-           "halfedge_stepper.HalfEdgeStepper", "editing_playground.EditingPlayground"], 120),
+           "halfedge_stepper.HalfEdgeStepper", "editing_playground.EditingPlayground"], 110),
     _c(3, "03-normal-estimation.ipynb", "Normal estimation", (1,),
        "PCA fits planes to the k-nearest-neighbour / radius neighbourhoods of point sets (§1.1)", [
-           "normal_explorer.NormalExplorer"], 40),
+           "normal_explorer.NormalExplorer"], 35),
     _c(4, "04-surface-reconstruction.ipynb", "Surface reconstruction", (2, 3),
        "the SDF is built from the oriented normals of §3 and its zero set is extracted as a mesh (§2)", [
-           "marching_explorer.MarchingSquaresExplorer"], 65),
+           "marching_explorer.MarchingSquaresExplorer"], 60),
     _c(5, "05-curves.ipynb", "Curves", (1,),
        "arc length, tangent and curvature of the parametric curves of §1.2", [
-           "curve_explorer.CurveExplorer"], 60),
+           "curve_explorer.CurveExplorer"], 40),
     _c(6, "06-discrete-curves.ipynb", "Discrete differential geometry of curves", (5,),
        "discrete tangents, length and turning-angle curvature mirror the smooth ones of §5", [
-           "polygon_editor.PolygonEditor"], 40),
+           "polygon_editor.PolygonEditor"], 35),
     _c(7, "07-surfaces.ipynb", "Smooth surfaces", (5,),
        "normal curvature is the curvature (§5.4) of normal sections of the surface", [
-           "surface_explorer.SurfaceExplorer"], 75),
+           "surface_explorer.SurfaceExplorer"], 70),
     _c(8, "08-discrete-surfaces.ipynb", "Discrete differential geometry of surfaces", (2, 7),
-       "normals, areas and curvatures of §7 computed on the triangle meshes of §2", [], 65),
+       "normals, areas and curvatures of §7 computed on the triangle meshes of §2", [], 50),
     _c(9, "09-functions-on-surfaces.ipynb", "Functions on surfaces and the Laplace–Beltrami operator", (8,),
-       "the cotangent Laplacian uses the angles and the Voronoi / mixed cells of §8", [], 80),
+       "the cotangent Laplacian uses the angles and the Voronoi / mixed cells of §8", [], 75),
     _c(10, "10-smoothing.ipynb", "Smoothing and fairing", (6, 9),
        "diffusion flow with the Laplacian of §9; the curve example (§10.3.1) is the 1D Laplacian of §6", [
-           "smoothing_widget.SmoothingWidget"], 70),
+           "smoothing_widget.SmoothingWidget"], 65),
     _c(11, "11-parametrization.ipynb", "Mesh parametrization", (9,),
        "harmonic / Tutte maps solve Laplace problems with the weights of §9 on a disk-like mesh", [
-           "parametrization_widget.ParametrizationWidget"], 60),
+           "parametrization_widget.ParametrizationWidget"], 55),
     _c(12, "12-deformation.ipynb", "Mesh deformation", (10,),
        "Laplacian editing uses the differential coordinates of §9; multiresolution editing smooths (§10)", [
-           "deformation_widget.DeformationWidget"], 55),
+           "deformation_widget.DeformationWidget"], 45),
     _c(13, "13-splines.ipynb", "Splines", (5,),
        "Bézier and B-spline curves are parametric curves (§5): tangents, continuity", [
-           "spline_editor.SplineEditor"], 85),
+           "spline_editor.SplineEditor"], 75),
     _c(14, "14-geodesics.ipynb", "Geodesics on surfaces", (7, 8),
        "geodesic vs normal curvature (§7.12) and the angle defect / total angle on meshes (§8)", [
-           "trace_widget.TraceWidget"], 80),
+           "trace_widget.TraceWidget"], 50),
     _c(15, "15-computational-geodesics.ipynb", "Computational geodesics", (9, 14),
        "algorithms for the geodesics of §14; the heat method solves with the Laplacian of §9", [
-           "geodesic_widget.GeodesicWidget"], 145),
+           "geodesic_widget.GeodesicWidget"], 140),
     _c(16, "16-vector-graphics.ipynb", "Vector graphics on surfaces", (13, 15),
        "geodesic segments and distances of §15 replace straight lines in the Bézier constructions of §13", [
-           "vector_graphics_widget.VectorGraphicsWidget"], 70),
+           "vector_graphics_widget.VectorGraphicsWidget"], 60),
 )
 
 
@@ -217,7 +217,13 @@ def _src(cell) -> str:
 
 def estimate_minutes(path, *, n_warmups: int, n_core: int, n_widgets: int) -> tuple[int, int]:
     """(reading, exercises) minutes of a chapter notebook by the formula of the module docstring."""
-    cells = _cells(path)
+    cells, in_exercises = [], False
+    for c in _cells(path):                       # the exercise statements are timed as exercises
+        heading = re.match(r"\s*##\s+(\S.*)", _src(c)) if c["cell_type"] == "markdown" else None
+        if heading:
+            in_exercises = heading.group(1).lower().startswith("exercises")
+        if not in_exercises:
+            cells.append(c)
     words = sum(len(_src(c).split()) for c in cells if c["cell_type"] == "markdown")
     n_code = sum(c["cell_type"] == "code" for c in cells)
     reading = words / WORDS_PER_MINUTE + MIN_PER_CODE_CELL * n_code + MIN_PER_WIDGET * n_widgets
