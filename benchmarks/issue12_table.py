@@ -279,6 +279,7 @@ def main(argv=None):
     a = ap.parse_args(argv)
     if a.quick:
         a.repeat = min(a.repeat, 3)
+    np.seterr(invalid="ignore")                      # inf - inf in the checks (unreached vertices) is masked
     l0 = os.getloadavg()
     t0 = time.perf_counter()
     rows = []
