@@ -163,8 +163,9 @@ def test_compiled_and_python_give_identical_distances(name, V, F):
     py, cp = FastMarching(V, F, method="python"), FastMarching(V, F, method="compiled")
     assert (py.method, cp.method) == ("python", "compiled")
     assert py.n_virtual == cp.n_virtual
-    for x, y in [(py._ra, cp._ra), (py._rb, cp._rb), (py._la, cp._la), (py._lb, cp._lb)] + list(zip(py._q, cp._q)):
-        assert np.array_equal(x, y)
+    for x, y in [(py._rc, cp._rc), (py._ra, cp._ra), (py._rb, cp._rb), (py._la, cp._la), (py._lb, cp._lb),
+                 (py._ptr, cp._ptr), (py._by_v, cp._by_v)] + list(zip(py._q, cp._q)):
+        assert x.shape == y.shape and np.array_equal(x, y)
     sources = [0, MeshPoint(len(F) // 2, (0.2, 0.3, 0.5)), [0, int(F[-1, 1])]]
     for s in sources:
         a, b = py.distance(s), cp.distance(s)

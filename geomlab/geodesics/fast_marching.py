@@ -246,6 +246,73 @@ def _unfold(V, F, FE, EF, count, face, cc, ca, cb, max_unfold, r_out, P_out, ids
                 ip, g = ir, h
 
 
+def _obtuse_kernel(V, F, out):
+    """``out[3 f + i]``: is the angle at corner ``i`` of face ``f`` obtuse (numba; the numpy test in
+    :class:`FastMarching` with the same operations: ``a.b < -1e-14 |a| |b|``)."""
+    for f in range(F.shape[0]):
+        for i in range(3):
+            c, p, q = F[f, i], F[f, (i + 1) % 3], F[f, (i + 2) % 3]
+            ax, ay, az = V[p, 0] - V[c, 0], V[p, 1] - V[c, 1], V[p, 2] - V[c, 2]
+            bx, by, bz = V[q, 0] - V[c, 0], V[q, 1] - V[c, 1], V[q, 2] - V[c, 2]
+            ab = ax * bx + ay * by + az * bz
+            out[3 * f + i] = ab < -1e-14 * np.sqrt((ax * ax + ay * ay + az * az) * (bx * bx + by * by + bz * bz))
+
+
+def _records_kernel(V, F, obtuse, r, P9, rc, ra, rb, la, lb, q11, q12, q22, ptr, by_v):
+    """The update records and their vertex CSR in place (numba): what :class:`FastMarching` builds
+    with numpy for ``method="python"``, in the same order and with the same operations, bit for bit.
+
+    Records: the acute corners in corner order, then each obtuse corner (``r`` / ``P9`` from
+    :func:`_unfold`: split into ``(C, A, r)``, ``(C, r, B)``, or kept); ``by_v[ptr[v]:ptr[v + 1]]``
+    the records with ``v`` as ``A`` then as ``B`` (a stable counting sort).
+    """
+    nr = rc.shape[0]
+    pa, pb = np.empty((nr, 3)), np.empty((nr, 3))
+    k = 0
+    for sweep in range(2):                        # 0: the acute corners, 1: the obtuse ones
+        j = 0
+        for f in range(F.shape[0]):
+            for i in range(3):
+                if obtuse[3 * f + i] != (sweep == 1):
+                    continue
+                c, p, q = F[f, i], F[f, (i + 1) % 3], F[f, (i + 2) % 3]
+                if sweep == 1 and r[j] >= 0:
+                    rc[k], ra[k], rb[k], rc[k + 1], ra[k + 1], rb[k + 1] = c, p, r[j], c, r[j], q
+                    for t in range(3):
+                        pa[k, t], pb[k, t], pa[k + 1, t], pb[k + 1, t] = P9[j, t], P9[j, 3 + t], P9[j, 3 + t], P9[j, 6 + t]
+                    k += 2
+                else:
+                    rc[k], ra[k], rb[k] = c, p, q
+                    for t in range(3):
+                        pa[k, t], pb[k, t] = V[p, t] - V[c, t], V[q, t] - V[c, t]
+                    k += 1
+                j += sweep
+    for k in range(nr):
+        aa = pa[k, 0] * pa[k, 0] + pa[k, 1] * pa[k, 1] + pa[k, 2] * pa[k, 2]
+        ab = pa[k, 0] * pb[k, 0] + pa[k, 1] * pb[k, 1] + pa[k, 2] * pb[k, 2]
+        bb = pb[k, 0] * pb[k, 0] + pb[k, 1] * pb[k, 1] + pb[k, 2] * pb[k, 2]
+        det = aa * bb - ab * ab
+        if not det > 0:
+            det = np.inf                          # degenerate triangles: only edge updates
+        x, y, z = bb / det, -ab / det, aa / det
+        q11[k] = x if np.isfinite(x) else 0.0
+        q12[k] = y if np.isfinite(y) else 0.0
+        q22[k] = z if np.isfinite(z) else 0.0
+        la[k], lb[k] = np.sqrt(aa), np.sqrt(bb)
+    for k in range(nr):
+        ptr[ra[k] + 1] += 1
+        ptr[rb[k] + 1] += 1
+    for v in range(ptr.shape[0] - 1):
+        ptr[v + 1] += ptr[v]
+    fill = ptr[:-1].copy()
+    for k in range(nr):
+        by_v[fill[ra[k]]] = k
+        fill[ra[k]] += 1
+    for k in range(nr):
+        by_v[fill[rb[k]]] = k
+        fill[rb[k]] += 1
+
+
 # bound at module level so that a test can monkeypatch this module's view of it
 from ..accel import compiled as _compiled, numba_available as _numba_available  # noqa: E402
 
@@ -318,11 +385,15 @@ class FastMarching:
         n = V.shape[0]
         self.n = n
         C = F.ravel()
-        A = np.roll(F, -1, axis=1).ravel()
-        B = np.roll(F, -2, axis=1).ravel()
-        a, b = V[A] - V[C], V[B] - V[C]
-        ab = (a * b).sum(1)
-        obtuse = ab < -1e-14 * np.sqrt((a * a).sum(1) * (b * b).sum(1))
+        A = F[:, [1, 2, 0]].ravel()
+        B = F[:, [2, 0, 1]].ravel()
+        compiled = self.method == "compiled"
+        if compiled:
+            obtuse = np.empty(C.size, dtype=np.bool_)
+            _compiled(_obtuse_kernel)(V, F, obtuse)
+        else:
+            a, b = V[A] - V[C], V[B] - V[C]
+            obtuse = (a * b).sum(1) < -1e-14 * np.sqrt((a * a).sum(1) * (b * b).sum(1))
         obt = np.flatnonzero(obtuse)
         r = np.full(obt.size, -1, dtype=np.int64)
         P9 = np.zeros((obt.size, 9))
@@ -330,6 +401,16 @@ class FastMarching:
             r, P9 = self._unfold(obt // 3, C[obt], A[obt], B[obt], max_unfold)
         split = r >= 0
         self.n_virtual = int(split.sum())
+        if compiled:
+            nr = C.size + self.n_virtual
+            self._rc, self._ra, self._rb = (np.empty(nr, dtype=np.int64) for _ in range(3))
+            self._la, self._lb = np.empty(nr), np.empty(nr)
+            self._q = (np.empty(nr), np.empty(nr), np.empty(nr))
+            self._ptr, self._by_v = np.zeros(n + 1, dtype=np.int64), np.empty(2 * nr, dtype=np.int64)
+            _compiled(_records_kernel)(V, F, obtuse, r, P9, self._rc, self._ra, self._rb, self._la, self._lb,
+                                       *self._q, self._ptr, self._by_v)
+            self._lists = None
+            return
         # records: the acute corners, then each obtuse corner as (C, A, r), (C, r, B) when split, else as it is
         cnt = np.where(split, 2, 1)
         first = np.cumsum(cnt) - cnt
