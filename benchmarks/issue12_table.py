@@ -306,6 +306,21 @@ def main(argv=None):
     for r in rows:
         print(f"| {r['op']} | {r['mesh']} | {r['peer']} | {_ms(r['g'])} ({_ms(r['gm'])}) | {_ms(r['p'])} ({_ms(r['pm'])}) "
               f"| {r['g'] / r['p']:.2f}x ({r['gm'] / r['pm']:.2f}x) | {r['load']:.1f} | {r['check']} |")
+    if "exact" in a.only and not a.quick:
+        widget_note()
+
+
+def widget_note():
+    """The issue's closing note: the chapter 15 widget's response to one added source (exact, course scan)."""
+    try:
+        import exact_speed
+        V, F = data.load("scan")
+        t_setup, t_click, method = exact_speed.widget_response(V, F)
+    except ImportError as exc:                      # ipywidgets / pythreejs missing
+        print(f"(chapter 15 widget timing skipped: {exc})")
+        return
+    print(f"\nchapter 15 widget (GeodesicWidget, method 'exact', course scan {len(F)} faces, kernel {method}): "
+          f"first exact update {t_setup:.2f} s, one added source {t_click:.2f} s (load {load1():.1f})")
 
 
 def _ms(t):
