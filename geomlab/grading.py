@@ -254,6 +254,11 @@ def _summary(runs, skipped, seconds) -> str:
             per_student[row["student"]] = (got + row["points"], top + row["max_points"])
             key = (row["chapter"], row["exercise"])
             per_exercise.setdefault(key, []).append(row)
+    if runs:
+        times = sorted(r.seconds for r in runs)
+        slow = max(runs, key=lambda r: r.seconds)
+        lines += [f"time per notebook: median {times[len(times) // 2]:.1f} s, slowest {slow.seconds:.1f} s "
+                  f"({slow.submission.student}, {slow.submission.path.name})", ""]
     lines.append("points per student")
     for student, (got, top) in sorted(per_student.items()):
         lines.append(f"  {student:<24} {got:7.2f} / {top:g}")
