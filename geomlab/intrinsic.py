@@ -319,10 +319,6 @@ def _compiled_kernel():
     return _COMPILED["flip"]
 
 
-#: ``method="auto"`` compiles the flip loop with numba from this many faces on.
-COMPILED_MIN_FACES = 3000
-
-
 # ----------------------------------------------------------------------------- public API
 
 @dataclass(frozen=True)
@@ -467,7 +463,9 @@ def intrinsic_delaunay(V, F, *, mollify_factor: float = 1e-5, max_flips: int | N
         Bound on the number of flips (default ``100 * n_edges + 1000``).
     method : {"auto", "python", "compiled"}
         The flip loop in plain Python or compiled by numba (same code);
-        ``"auto"`` compiles from ``COMPILED_MIN_FACES`` faces on when numba is installed.
+        ``"auto"`` compiles whenever numba is installed, at every size (once
+        loaded from the disk cache it is faster on any mesh: 0.46 ms against
+        3.6 ms for the Python loop on a 320-face sphere).
 
     Returns
     -------
@@ -557,7 +555,7 @@ def intrinsic_delaunay(V, F, *, mollify_factor: float = 1e-5, max_flips: int | N
     max_flips = as_nonnegative_int(max_flips, name="max_flips")
     if method == "compiled" and not _numba_available():
         raise ValueError("method: 'compiled' needs numba (not installed); expected 'python' or 'auto'")
-    use_numba = method == "compiled" or (method == "auto" and m >= COMPILED_MIN_FACES and _numba_available())
+    use_numba = method == "compiled" or (method == "auto" and _numba_available())
     Fw = np.ascontiguousarray(Fm, dtype=np.int64).copy()
     kernel = _compiled_kernel() if use_numba else _flip_kernel
     flips = int(kernel(Fw, SE, ES, same, L, float(DELAUNAY_TOLERANCE), int(max_flips)))

@@ -127,10 +127,10 @@ def test_hypot2_is_pythons_math_hypot():
 
 
 def test_method_option(monkeypatch):
-    V, F = scan_region(exact_mod.COMPILED_MIN_FACES)
+    V, F = scan_region(1000)
     assert ExactGeodesics(V, F).method == "compiled"                      # auto, numba installed
-    small = ExactGeodesics(*jittered_disk())
-    assert small.method == ("compiled" if len(small.F) >= exact_mod.COMPILED_MIN_FACES else "python")
+    assert ExactGeodesics(*jittered_disk()).method == "compiled"          # at every size (360 faces)
+    assert ExactGeodesics(*disk(1, 6)).method == "compiled"               # (6 faces)
     with pytest.raises(ValueError, match="method"):
         ExactGeodesics(V, F, method="fast")
     monkeypatch.setattr(exact_mod, "_numba_available", lambda: False)      # as in a base install

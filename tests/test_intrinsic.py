@@ -142,6 +142,26 @@ def test_compiled_equals_python(slivers):
     assert a.n_flips == b.n_flips and np.array_equal(a.F, b.F) and np.array_equal(a.lengths, b.lengths)
 
 
+def test_auto_compiles_at_every_size(monkeypatch):
+    """``method="auto"`` runs the compiled flip loop on any mesh when numba is there (two
+    triangles here), the interpreted one without it; both give the same triangulation."""
+    import geomlab.intrinsic as intr
+    V = np.array([[0.0, 0, 0], [1, 0, 0], [0.5, 0.1, 0], [0.5, -0.1, 0]])
+    F = np.array([[0, 1, 2], [1, 0, 3]])          # the long diagonal: one flip makes it Delaunay
+    used = []
+    real = intr._compiled_kernel
+    monkeypatch.setattr(intr, "_compiled_kernel", lambda: used.append(1) or real())
+    ref = intrinsic_delaunay(V, F, method="python")
+    got = intrinsic_delaunay(V, F)
+    assert used == ([1] if intr._numba_available() else [])
+    assert ref.n_flips > 0 and got.n_flips == ref.n_flips
+    assert np.array_equal(got.F, ref.F) and np.array_equal(got.lengths, ref.lengths)
+    monkeypatch.setattr(intr, "_numba_available", lambda: False)         # as in a base install
+    used.clear()
+    intrinsic_delaunay(V, F)
+    assert used == []
+
+
 def test_orientation_does_not_matter(slivers):
     V, F = slivers
     F2 = F.copy()
