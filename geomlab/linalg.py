@@ -31,6 +31,18 @@ __all__ = ["SPDSolver"]
 _HINT = ("typical causes are unreferenced (isolated) vertices or a disconnected system without constraints")
 
 
+def _lower_triangle(A):
+    """``sp.tril(A).tocsr()`` of a CSR matrix (the same arrays), without the COO round trip on canonical input."""
+    if not A.has_canonical_format:
+        return sp.tril(A).tocsr()
+    n = A.shape[0]
+    rows = np.repeat(np.arange(n, dtype=A.indices.dtype), np.diff(A.indptr))
+    keep = A.indices <= rows
+    indptr = np.zeros(n + 1, dtype=A.indptr.dtype)
+    np.cumsum(np.bincount(rows[keep], minlength=n), out=indptr[1:])
+    return sp.csr_matrix((A.data[keep], A.indices[keep], indptr), shape=A.shape)
+
+
 class SPDSolver:
     """Solve ``A x = b`` for a fixed sparse SPD matrix; Cholesky (cholespy) or warm-started PCG.
 
@@ -95,14 +107,8 @@ class SPDSolver:
             self._dinv = np.zeros(0)
             return
         amax = float(np.abs(self.A.data).max()) if self.A.nnz else 0.0
-        asym = abs(self.A - self.A.T).tocoo()
-        if asym.nnz:
-            k = int(np.argmax(asym.data))
-            worst = float(asym.data[k])
-            if worst > symmetry_rtol * amax:
-                raise ValueError(f"A: not symmetric: max |A_ij - A_ji| = {worst:.3g} at ({asym.row[k]}, {asym.col[k]}), "
-                                 f"relative {worst / amax:.3g} > symmetry_rtol {symmetry_rtol:g}; "
-                                 "expected a symmetric positive definite matrix")
+        if not self._symmetric_fast(symmetry_rtol * amax):
+            self._check_symmetry(amax, symmetry_rtol)
         d = self.A.diagonal()
         if not np.all(d > 0):
             i = int(np.flatnonzero(~(d > 0))[0])
@@ -111,6 +117,31 @@ class SPDSolver:
         self._dinv = 1.0 / d
         if method == "cholesky":
             self._factorize()
+
+    def _symmetric_fast(self, tol):
+        """True if ``A`` (canonical CSR) has the pattern of its transpose and ``max|A - A^T| <= tol``.
+
+        False only means "undecided" (another pattern, non-canonical storage, or an entry above
+        ``tol``): :meth:`_check_symmetry` then decides and names the worst entry.  For a canonical
+        matrix with a symmetric pattern the two compute the same ``max|A_ij - A_ji|``.
+        """
+        A = self.A
+        if not A.has_canonical_format:
+            return False
+        AT = A.T.tocsr()                                   # canonical: sorted indices, no duplicates
+        if not (np.array_equal(AT.indptr, A.indptr) and np.array_equal(AT.indices, A.indices)):
+            return False
+        return not A.nnz or float(np.abs(A.data - AT.data).max()) <= tol
+
+    def _check_symmetry(self, amax, symmetry_rtol):
+        asym = abs(self.A - self.A.T).tocoo()
+        if asym.nnz:
+            k = int(np.argmax(asym.data))
+            worst = float(asym.data[k])
+            if worst > symmetry_rtol * amax:
+                raise ValueError(f"A: not symmetric: max |A_ij - A_ji| = {worst:.3g} at ({asym.row[k]}, {asym.col[k]}), "
+                                 f"relative {worst / amax:.3g} > symmetry_rtol {symmetry_rtol:g}; "
+                                 "expected a symmetric positive definite matrix")
 
     def _factorize(self):
         n = self.A.shape[0]
@@ -124,7 +155,7 @@ class SPDSolver:
             self._chol = lambda B: lu.solve(B)
             self.backend = "scipy-splu"
             return
-        Lo = sp.tril(self.A).tocsr()
+        Lo = _lower_triangle(self.A)
         try:
             s = cholespy.CholeskySolverD(n, Lo.indptr.astype(np.int32), Lo.indices.astype(np.int32),
                                          np.ascontiguousarray(Lo.data, dtype=np.float64), cholespy.MatrixType.CSR)

@@ -201,3 +201,33 @@ def test_one_mesh_topology_for_the_solvers_tracing_and_chapter_16():
     Vn, Fn = defect_nonmanifold_edge()
     Tn = MeshTopology(Fn, len(Vn), manifold=False)
     assert Tn.count.max() == 3 and np.all(Tn.edge_faces[Tn.count == 3] >= 0)
+
+
+@pytest.mark.parametrize("mesh", ["disk", "nonmanifold", "shuffled torus"])
+def test_edge_incidence_against_a_plain_construction(mesh):
+    """Edges, face-edge table, counts and the faces of each edge (increasing) against a dictionary
+    built face by face; a fin (3 faces on an edge), a boundary and shuffled faces included."""
+    from geomlab.geodesics._support import edge_incidence
+    if mesh == "disk":
+        V, F = disk(3, 8)
+    elif mesh == "nonmanifold":
+        V, F = defect_nonmanifold_edge()
+    else:
+        V, F = torus(8, 6)
+        F = F[np.random.default_rng(1).permutation(len(F))]
+    F = np.asarray(F, dtype=np.int64)
+    E, FE, count, faces, start = edge_incidence(F, len(V))
+    table = {}
+    for f, tri in enumerate(F.tolist()):
+        for i in range(3):
+            a, b = tri[(i + 1) % 3], tri[(i + 2) % 3]
+            table.setdefault((min(a, b), max(a, b)), []).append(f)
+    keys = sorted(table)
+    assert E.tolist() == [list(k) for k in keys]
+    assert count.tolist() == [len(table[k]) for k in keys]
+    assert [faces[s:s + c].tolist() for s, c in zip(start, count)] == [sorted(table[k]) for k in keys]
+    for f, tri in enumerate(F.tolist()):
+        for i in range(3):
+            a, b = tri[(i + 1) % 3], tri[(i + 2) % 3]
+            assert tuple(E[FE[f, i]]) == (min(a, b), max(a, b))
+    assert (mesh != "nonmanifold") or count.max() > 2

@@ -97,6 +97,34 @@ def test_matrix_checks(method):
     assert n > 0
 
 
+def test_any_storage_of_a_symmetric_matrix_is_accepted():
+    """Unsorted indices, duplicate entries and an explicit zero on one side only (a pattern that is
+    not symmetric although the values are): accepted, the input left as it was, the same solution."""
+    A = _spd()
+    n = A.shape[0]
+    b = np.random.default_rng(3).standard_normal(n)
+    x = SPDSolver(A).solve(b)
+    C = A.tocoo()
+    half = 0.5 * C.data
+    rows = np.r_[C.row, C.row]
+    order = np.argsort(rows, kind="stable")
+    ptr = np.r_[0, np.cumsum(np.bincount(rows, minlength=n))]
+    dup = sp.csr_matrix((np.r_[half, half][order], np.r_[C.col, C.col][order], ptr), shape=A.shape)
+    assert dup.nnz == 2 * C.nnz                          # duplicates stored, not summed
+    rev = A.copy()
+    for i in range(n):                                   # indices reversed within each row
+        lo, hi = rev.indptr[i], rev.indptr[i + 1]
+        rev.indices[lo:hi] = rev.indices[lo:hi][::-1].copy()
+        rev.data[lo:hi] = rev.data[lo:hi][::-1].copy()
+    rev.has_sorted_indices = False
+    one = sp.csr_matrix((np.r_[C.data, 0.0], (np.r_[C.row, 0], np.r_[C.col, n - 1])), shape=A.shape)
+    assert A[0, n - 1] == 0 and one.nnz == C.nnz + 1     # the explicit zero is stored at (0, n-1) only
+    for B in (dup, rev, one):
+        kept = (B.indptr.copy(), B.indices.copy(), B.data.copy())
+        np.testing.assert_allclose(SPDSolver(B).solve(b), x, rtol=1e-12, atol=1e-12 * np.abs(x).max())
+        assert all(np.array_equal(k, a) for k, a in zip(kept, (B.indptr, B.indices, B.data)))
+
+
 def test_indefinite_matrix_refused_by_cholesky():
     A = sp.csr_matrix(np.array([[1.0, 2.0], [2.0, 1.0]]))     # eigenvalues 3 and -1, positive diagonal
     with pytest.raises(ValueError, match="not positive definite"):

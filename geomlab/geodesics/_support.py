@@ -35,11 +35,20 @@ def edge_incidence(F, n):
     a = np.roll(F, -1, axis=1).ravel()
     b = np.roll(F, -2, axis=1).ravel()
     keys = np.minimum(a, b) * n + np.maximum(a, b)
-    uniq, inv, count = np.unique(keys, return_inverse=True, return_counts=True)
+    # one stable sort gives the unique keys, their counts, the inverse and the faces of each
+    # edge in increasing order (what np.unique + a second argsort of the inverse gave)
+    order = np.argsort(keys, kind="stable")
+    sk = keys[order]
+    new = np.empty(sk.size, dtype=bool)
+    new[:1] = True
+    np.not_equal(sk[1:], sk[:-1], out=new[1:])
+    start = np.flatnonzero(new)
+    count = np.diff(np.append(start, sk.size))
+    inv = np.empty(sk.size, dtype=np.intp)
+    inv[order] = np.cumsum(new) - 1
+    uniq = sk[start]
     E = np.stack([uniq // n, uniq % n], axis=1)
-    faces = np.argsort(inv, kind="stable") // 3
-    start = np.concatenate([[0], np.cumsum(count)[:-1]]).astype(np.int64)
-    return E, inv.reshape(m, 3), count, faces, start
+    return E, inv.reshape(m, 3), count, order // 3, start.astype(np.int64)
 
 
 def face_pairs(count, faces, start):
