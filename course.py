@@ -31,7 +31,7 @@ LAB_EXTRAS = "accel"
 #: + nbgrader (tests/test_nbgrader.py)
 TEST_EXTRAS = "test,accel,hub,grading"
 #: the tests run a second time with numba/cholespy hidden (tests/hide_accelerators.py): the fallbacks
-FALLBACK_TESTS = ("tests/test_fallbacks.py", "tests/test_geodesics_heat.py", "tests/test_smoothing.py",
+FALLBACK_TESTS = ("tests/test_fallbacks.py", "tests/test_linalg.py", "tests/test_geodesics_heat.py", "tests/test_smoothing.py",
                   "tests/test_geodesics_graphs.py", "tests/test_deformation.py", "tests/test_parametrization.py",
                   "tests/test_widgets_geodesic.py")
 

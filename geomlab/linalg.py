@@ -148,10 +148,17 @@ class SPDSolver:
         try:
             import cholespy
         except ImportError:                              # no accel extra: tests/test_fallbacks.py (hidden pass)
+            # symmetric mode, no pivoting: LU = P A P^T with U's diagonal the pivots of LDL^T, all > 0
+            # exactly when A is positive definite (a row exchange means a zero pivot: not definite either)
             try:
-                lu = spla.splu(self.A.tocsc())
+                lu = spla.splu(self.A.tocsc(), permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
+                               options={"SymmetricMode": True})
             except RuntimeError as exc:
                 raise ValueError(f"A: the {n}x{n} matrix is singular ({exc}); {_HINT}") from None
+            pivots = lu.U.diagonal()
+            if not np.array_equal(lu.perm_r, lu.perm_c) or not np.all(pivots > 0):
+                raise ValueError(f"A: the {n}x{n} matrix is not positive definite (a pivot of its LDL^T "
+                                 f"factorization is {pivots.min():.3g}); {_HINT}")
             self._chol = lambda B: lu.solve(B)
             self.backend = "scipy-splu"
             return
