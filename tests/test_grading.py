@@ -93,3 +93,20 @@ def test_bad_folder(tmp_path):
         grading.find_submissions(tmp_path / "missing")
     with pytest.raises(ValueError, match="jobs"):
         grading.grade_class(tmp_path, jobs=0)
+
+
+def test_a_notebook_past_its_time_limit_keeps_the_points_it_reached(tmp_path):
+    """The whole-notebook limit kills the kernel; every exercise still gets a row, none stops the others."""
+    import nbformat
+    from geomlab.exercises import chapter_module
+
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell("from geomlab.exercises import ch09"),
+                nbformat.v4.new_code_cell("import time\ntime.sleep(600)   # hangs before any answer")]
+    path = tmp_path / "09-hang.ipynb"
+    nbformat.write(nb, str(path))
+    sub = grading.Submission("hang", path, 9)
+    run = grading.grade_submission(sub, cell_timeout=900, notebook_timeout=10, exercise_timeout=5)
+    assert [r["exercise"] for r in run.rows] == [e.name for e in chapter_module(9).EXERCISES]
+    assert all(r["status"] == "timeout" and r["points"] == 0 for r in run.rows)
+    assert any("time limit" in p for p in run.problems) and run.seconds < 60
