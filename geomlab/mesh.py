@@ -56,7 +56,15 @@ def edge_map(F: np.ndarray):
     b = F[:, [1, 2, 0]].ravel()                     # next corner
     lo, hi = np.minimum(a, b), np.maximum(a, b)
     keys = lo * n + hi
-    uniq, inv = np.unique(keys, return_inverse=True)
+    # np.unique(keys, return_inverse=True) as one argsort + mask (the same arrays; several times faster)
+    order = np.argsort(keys, kind="stable")
+    ks = keys[order]
+    new = np.empty(ks.size, dtype=bool)
+    new[:1] = True
+    np.not_equal(ks[1:], ks[:-1], out=new[1:])
+    uniq = ks[new]
+    inv = np.empty(ks.size, dtype=np.intp)
+    inv[order] = np.cumsum(new) - 1
     E = np.stack([uniq // n, uniq % n], axis=1)
     return E, inv.reshape(m, 3)
 
@@ -189,7 +197,11 @@ def boundary_vertices(F, *, n_vertices: int | None = None) -> np.ndarray:
 
 def directed_boundary(F: np.ndarray):
     """Boundary half-edges ``(a, b)`` (two (k,) int64 arrays) as traversed by their face, of a validated ``F``."""
-    E, fe = edge_map(F)
+    return directed_boundary_from_edge_map(F, *edge_map(F))
+
+
+def directed_boundary_from_edge_map(F, E, fe):
+    """:func:`directed_boundary` ``(F)`` from the output ``E, fe`` of :func:`edge_map`."""
     cnt = np.bincount(fe.ravel(), minlength=E.shape[0])
     mask = (cnt == 1)[fe.ravel()]
     a = F.ravel()[mask]
@@ -249,7 +261,11 @@ def boundary_loops(F) -> list[np.ndarray]:
     [[0, 1, 2], [0, 3, 4]]
     """
     F = _faces(F)
-    E, fe = edge_map(F)
+    return boundary_loops_from_edge_map(F, *edge_map(F))
+
+
+def boundary_loops_from_edge_map(F, E, fe) -> list[np.ndarray]:
+    """:func:`boundary_loops` ``(F)`` from the output ``E, fe`` of :func:`edge_map` (same loops and messages)."""
     cnt = np.bincount(fe.ravel(), minlength=E.shape[0])
     if np.any(cnt > 2):
         bad = E[cnt > 2]
@@ -387,6 +403,8 @@ def components_from_edge_map(F, fe, n_edges):
     """:func:`connected_components` ``(F)`` from the face edge ids ``fe`` of :func:`edge_map`."""
     A = _face_adjacency(F, fe, n_edges)
     c, lab = _cc(A, directed=False)
+    if c == 1:                                       # one component: every label is 0 (no renumbering)
+        return 1, np.zeros(lab.size, dtype=np.int64)
     # renumber in order of first appearance (deterministic, independent of scipy internals)
     _, first = np.unique(lab, return_index=True)
     rank = np.empty(c, dtype=np.int64)

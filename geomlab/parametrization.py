@@ -164,12 +164,17 @@ def _seam_hint(V, F) -> str:
 
 
 def _disk(V, F):
-    """Validated ``V``, ``F`` of a consistently oriented manifold disk and its boundary loop.
+    """Validated ``V``, ``F`` of a consistently oriented manifold disk and its boundary loop."""
+    return _disk_with_edge_map(V, F)[:3]
 
-    One edge map serves all the checks; any failure is reported by :func:`_disk_refusal`, whose
-    checks (in this order) name the problem and its repair.
+
+def _disk_with_edge_map(V, F):
+    """:func:`_disk` and the edge map ``(E, fe)`` of :func:`geomlab.mesh.edge_map` it checked.
+
+    One edge map serves all the checks (and the caller's boundary half-edges); any failure is
+    reported by :func:`_disk_refusal`, whose checks (in this order) name the problem and its repair.
     """
-    from .mesh import boundary_loops
+    from .mesh import boundary_loops_from_edge_map as _loops_em
     from .mesh import check_manifold_from_edge_map as _check_manifold_em
     from .mesh import components_from_edge_map as _components
     from .mesh import edge_map as _edge_map
@@ -179,15 +184,15 @@ def _disk(V, F):
     try:
         _check_manifold_em(F, E, fe)
     except ValueError:
-        return _disk_refusal(V, F)
+        return (*_disk_refusal(V, F), E, fe)
     if _components(F, fe, E.shape[0])[0] != 1:
-        return _disk_refusal(V, F)
+        return (*_disk_refusal(V, F), E, fe)
     used = np.bincount(F.ravel(), minlength=V.shape[0]) > 0
     chi = int(used.sum()) - E.shape[0] + F.shape[0]
-    loops = boundary_loops(F) if chi == 1 else []
+    loops = _loops_em(F, E, fe) if chi == 1 else []
     if len(loops) != 1 or _inconsistent_em(F, E, fe).shape[0] or not used.all():
-        return _disk_refusal(V, F)
-    return V, F, loops[0]
+        return (*_disk_refusal(V, F), E, fe)
+    return V, F, loops[0], E, fe
 
 
 def _disk_refusal(V, F):
@@ -548,14 +553,16 @@ def conformal_energy_matrix(V, F) -> sp.csr_matrix:
     return Q
 
 
-def _conformal_energy_triplets(V, F):
+def _conformal_energy_triplets(V, F, edge_map=None):
     """Entries ``(rows, cols, values)`` of :func:`conformal_energy_matrix` (duplicates summed by COO->CSR).
 
-    ``V``, ``F`` are already validated (manifold, oriented).
+    ``V``, ``F`` are already validated (manifold, oriented); ``edge_map``: the ``(E, fe)`` of
+    :func:`geomlab.mesh.edge_map` of ``F`` if the caller has it (the boundary half-edges come from it).
     """
+    from .mesh import directed_boundary_from_edge_map
     n = V.shape[0]
     K = (-cotan_laplacian(V, F)).tocoo()
-    a, b = _boundary_halfedges(F)
+    a, b = _boundary_halfedges(F) if edge_map is None else directed_boundary_from_edge_map(F, *edge_map)
     q = np.full(a.size, 0.25)
     rows = np.concatenate([K.row, K.row + n, a, n + b, b, n + a])
     cols = np.concatenate([K.col, K.col + n, n + b, a, n + a, b])
@@ -654,7 +661,7 @@ def lscm(V, F, *, pinned=None, pinned_uv=None) -> np.ndarray:
     >>> int(flipped(F, UV).sum())
     0
     """
-    V, F, loop = _disk(V, F)
+    V, F, loop, E, fe = _disk_with_edge_map(V, F)
     n = V.shape[0]
     if pinned is None:
         pinned = _farthest_boundary_pair(V, loop)
@@ -670,7 +677,7 @@ def lscm(V, F, *, pinned=None, pinned_uv=None) -> np.ndarray:
         raise ValueError("pinned_uv: the two positions coincide; expected distinct positions")
     # Q assembled once as triplets; the pinned unknowns are eliminated by renumbering the free ones:
     # Q_FF from the (free, free) entries, the right-hand side -Q_FP x_P from the (free, pinned) ones
-    vals, (rows, cols) = _conformal_energy_triplets(V, F)
+    vals, (rows, cols) = _conformal_energy_triplets(V, F, (E, fe))
     fixed = np.concatenate([p, p + n])
     xp = np.concatenate([P[:, 0], P[:, 1]])
     number = np.full(2 * n, -1)
