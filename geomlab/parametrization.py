@@ -175,15 +175,16 @@ def _disk_with_edge_map(V, F):
     reported by :func:`_disk_refusal`, whose checks (in this order) name the problem and its repair.
     """
     from .mesh import boundary_loops_from_edge_map as _loops_em
-    from .mesh import check_manifold_from_edge_map as _check_manifold_em
     from .mesh import components_from_edge_map as _components
     from .mesh import edge_map as _edge_map
     from .mesh import inconsistent_edges_from_edge_map as _inconsistent_em
     V, F = check_mesh(V, F)
     E, fe = _edge_map(F)
-    try:
-        _check_manifold_em(F, E, fe)
-    except ValueError:
+    # Only the edges are tested for manifoldness here: the vertices follow from the other checks.
+    # Split every pinched vertex into its k_v fans (make_manifold): a connected orientable surface
+    # with chi' = chi + sum(k_v - 1) = 2 - 2g - b', and boundary_loops counts the b' loops of that
+    # split mesh; so chi = 1 with one loop forces g = 0 and no pinched vertex.
+    if np.bincount(fe.ravel(), minlength=E.shape[0]).max() > 2:
         return (*_disk_refusal(V, F), E, fe)
     if _components(F, fe, E.shape[0])[0] != 1:
         return (*_disk_refusal(V, F), E, fe)

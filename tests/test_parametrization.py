@@ -353,3 +353,34 @@ def test_harmonic_and_lscm_match_libigl():
     p = np.array(_farthest_boundary_pair(V, loop))
     bc = np.array([[0.0, 0.0], [np.linalg.norm(V[p[1]] - V[p[0]]), 0.0]])
     np.testing.assert_allclose(lscm(V, F), igl.lscm(V, F, p, bc)[0], atol=1e-10)
+
+
+def _glue_vertices(V, F, i, j):
+    """Vertex ``j`` merged into ``i`` (then dropped, so every vertex stays referenced): a pinched vertex."""
+    F = np.where(F == j, i, F)
+    F = np.where(F > j, F - 1, F)
+    return np.delete(V, j, axis=0), F
+
+
+def _pinched_meshes():
+    Vd, Fd = meshgen.disk(4, 12)                      # 49 vertices, boundary loop 37..48
+    Vs, Fs = meshgen.icosphere(1)
+    yield "disk, two boundary vertices glued", _glue_vertices(Vd, Fd, 37, 43)
+    yield "disk, two interior vertices glued", _glue_vertices(Vd, Fd, 14, 20)
+    yield "disk, a boundary and an interior vertex glued", _glue_vertices(Vd, Fd, 37, 20)
+    yield "sphere, two vertices glued", _glue_vertices(Vs, Fs, 0, 3)                   # antipodal
+    V2, F2 = np.vstack([Vd, Vd + [3.0, 0, 0]]), np.vstack([Fd, Fd + 49])
+    yield "two disks touching at a boundary vertex", _glue_vertices(V2, F2, 37, 49 + 43)
+    V3, F3 = np.vstack([Vd, Vs + [3.0, 0, 0]]), np.vstack([Fd, Fs + 49])
+    yield "disk and sphere touching at a vertex", _glue_vertices(V3, F3, 37, 49)
+
+
+@pytest.mark.parametrize("fn", [P.tutte, P.harmonic, P.lscm, P.spectral_conformal])
+def test_pinched_vertex_refused_as_non_manifold(fn):
+    # the disk check tests only the edges directly; a pinched vertex must still be refused, with
+    # check_manifold's message (chi = 1 with one boundary loop cannot hold with a pinched vertex)
+    from geomlab.mesh import nonmanifold_vertices
+    for what, (V, F) in _pinched_meshes():
+        assert nonmanifold_vertices(F).size == 1, what
+        with pytest.raises(ValueError, match=r"non-manifold vertex/vertices \[\d+\].*make_manifold"):
+            fn(V, F)
