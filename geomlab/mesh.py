@@ -290,7 +290,7 @@ def boundary_loops_from_edge_map(F, E, fe) -> list[np.ndarray]:
     key = parent * n2 + np.arange(n2)                # smallest original vertex, then copy
     succ = np.arange(n2)
     succ[a] = b
-    verts = np.unique(a)
+    verts = np.sort(a)                               # = np.unique(a): out-degrees are at most 1 here
     # label cycles (connected components of the succ graph)
     G = sp.csr_matrix((np.ones(a.size), (a, b)), shape=(n2, n2))
     _, lab = _cc(G, directed=True, connection="weak")
@@ -303,7 +303,9 @@ def boundary_loops_from_edge_map(F, E, fe) -> list[np.ndarray]:
     pred = np.arange(n2)
     pred[b] = a
     jump = succ.copy()
-    brk = pred[start[np.unique(lab_v)]]
+    labs = np.sort(lab_v)
+    labs = labs[np.r_[True, labs[1:] != labs[:-1]]]  # np.unique(lab_v) by sort + mask
+    brk = pred[start[labs]]
     jump[brk] = brk
     dist = np.zeros(n2, dtype=np.int64)
     dist[verts] = 1
