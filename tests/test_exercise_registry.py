@@ -11,7 +11,6 @@ For every exercise of ``geomlab.exercises.registry()``:
 from __future__ import annotations
 
 import ast
-import importlib.util
 import json
 from pathlib import Path
 
@@ -19,8 +18,9 @@ import pytest
 
 from geomlab.exercises import CHAPTERS, Exercise, chapter_module, registry
 
+from exercise_support import SOLUTIONS, solution_module
+
 ROOT = Path(__file__).resolve().parents[1]
-SOLUTIONS = ROOT / "instructor" / "solutions"
 NOTEBOOKS = ROOT / "notebooks"
 
 #: the core exercises the classroom issue asks for by name (chapter -> names)
@@ -33,14 +33,6 @@ REQUIRED_CORE = {
 
 EXERCISES = registry()
 IDS = [f"ch{e.chapter:02d}-{e.name}" for e in EXERCISES]
-
-
-def solution_module(chapter: int):
-    path = SOLUTIONS / f"ch{chapter:02d}.py"
-    spec = importlib.util.spec_from_file_location(f"geomlab_solutions_ch{chapter:02d}", path)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
 
 
 def notebook_sources(chapter: int) -> list[str]:

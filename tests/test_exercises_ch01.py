@@ -1,24 +1,18 @@
 """Chapter 1's core exercises: the reference solution passes, plausible wrong answers fail with a case named."""
-import importlib.util
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 from geomlab.exercises import ch01
 
-ROOT = Path(__file__).resolve().parents[1]
-spec = importlib.util.spec_from_file_location("solutions_ch01", ROOT / "instructor" / "solutions" / "ch01.py")
-sol = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(sol)
+from exercise_support import assert_caught, solution_module
+
+sol = solution_module(1)
 
 
 def failed_with_a_case(r, name):
     """A wrong answer: implemented, not passed, and the message names a case (and how to get its inputs)."""
-    assert r.implemented and not r, str(r)
-    assert "case " in r.message, r.message
-    assert f'ch01.cases("{name}")[' in r.message or "Inputs: (" in r.message or "hidden case" in r.message
-    return r
+    return assert_caught(r, lookup=f'ch01.cases("{name}")', allow_hidden=True)
 
 
 # ----------------------------------------------------------------------------- csg

@@ -47,22 +47,17 @@ def test_edges():
 
 # ----------------------------------------------------------------------------- core exercises
 
-import importlib.util
-from pathlib import Path
 
 from geomlab.halfedge import HalfEdgeMesh
 
-_spec = importlib.util.spec_from_file_location(
-    "solutions_ch02", Path(__file__).resolve().parents[1] / "instructor" / "solutions" / "ch02.py")
-sol = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(sol)
+from exercise_support import assert_caught, solution_module
+
+sol = solution_module(2)
 
 
 def wrong(r, name):
     """Implemented, failed, and the message names the case and how to get its inputs."""
-    assert r.implemented and not r, str(r)
-    assert "case " in r.message and (f'ch02.cases("{name}")[' in r.message or "Inputs: (" in r.message), r.message
-    return r
+    return assert_caught(r, lookup=f'ch02.cases("{name}")')
 
 
 def test_halfedge_arrays_any_numbering_passes():

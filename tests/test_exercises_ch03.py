@@ -5,6 +5,8 @@ import numpy as np
 from geomlab.exercises import ch03
 from geomlab.normal_estimation import fit_plane
 
+from exercise_support import assert_caught, solution_module
+
 
 def test_scatter_checker():
     good = lambda X: (X.mean(0), (X - X.mean(0)).T @ (X - X.mean(0)))
@@ -41,24 +43,17 @@ def test_propagation_checker():
 
 # ----------------------------------------------------------------------------- core exercises
 
-import importlib.util
-from pathlib import Path
 
 import scipy.sparse as sp
 from scipy.sparse import csgraph
 from scipy.spatial import cKDTree
 
-_spec = importlib.util.spec_from_file_location(
-    "solutions_ch03", Path(__file__).resolve().parents[1] / "instructor" / "solutions" / "ch03.py")
-sol = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(sol)
+sol = solution_module(3)
 
 
 def wrong(r, name):
     """Implemented, failed, and the message names the case and how to get its inputs."""
-    assert r.implemented and not r, str(r)
-    assert "case " in r.message and f'ch03.cases("{name}")[' in r.message, r.message
-    return r
+    return assert_caught(r, lookup=f'ch03.cases("{name}")', printed_ok=False)
 
 
 def _pca(P, k, *, which=0, centre=True, itself=True):

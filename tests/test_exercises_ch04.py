@@ -1,23 +1,18 @@
 """Chapter 4's core exercises: the reference solutions pass, plausible wrong answers fail with a case named."""
-import importlib.util
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 from geomlab.exercises import ch04
 
-_spec = importlib.util.spec_from_file_location(
-    "solutions_ch04", Path(__file__).resolve().parents[1] / "instructor" / "solutions" / "ch04.py")
-sol = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(sol)
+from exercise_support import assert_caught, solution_module
+
+sol = solution_module(4)
 
 
 def wrong(r, name):
     """Implemented, failed, and the message names the case and how to get its inputs."""
-    assert r.implemented and not r, str(r)
-    assert "case " in r.message and (f'ch04.cases("{name}")[' in r.message or "Inputs: (" in r.message), r.message
-    return r
+    return assert_caught(r, lookup=f'ch04.cases("{name}")')
 
 
 # ----------------------------------------------------------------------------- marching squares

@@ -6,6 +6,8 @@ from geomlab import curves as C
 from geomlab import discrete_curves as D
 from geomlab.exercises import ch05, ch06
 
+from exercise_support import assert_caught, solution_module
+
 
 def test_ch05_reference_passes_and_wrong_fails():
     ok = lambda d1, d2: (d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0]) / np.linalg.norm(d1, axis=1) ** 3
@@ -40,32 +42,7 @@ def test_stub_reports_todo_without_raising():
 
 # ----------------------------------------------------------------------------- core exercises: wrong answers
 
-import importlib.util  # noqa: E402
-from pathlib import Path  # noqa: E402
-
-SOLUTIONS = Path(__file__).resolve().parents[1] / "instructor" / "solutions"
-
-
-def _solutions(chapter):
-    spec = importlib.util.spec_from_file_location(f"_sol_ch{chapter:02d}", SOLUTIONS / f"ch{chapter:02d}.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
-
-
-S5, S6 = _solutions(5), _solutions(6)
-
-
-def _fails(result, *, partial=None):
-    """A wrong answer: implemented, FAIL naming a case; ``partial``: strictly between 0 and all points."""
-    assert not result and result.implemented, str(result)
-    assert "case " in result.message, result.message
-    assert not result.forbidden_calls
-    if partial is True:
-        assert 0 < result.cases_passed < result.n_cases and 0 < result.points < result.max_points, str(result)
-    if partial is False:
-        assert result.points == 0, str(result)
-    return result
+S5, S6 = solution_module(5), solution_module(6)
 
 
 def test_ch05_frenet_frame_wrong_answers():
@@ -89,12 +66,12 @@ def test_ch05_frenet_frame_wrong_answers():
         k, T, N, B = S5.my_frenet_frame(curve, t)
         return k, T, N, np.cross(curve.derivative(t), curve.derivative(t, 2))
 
-    r = _fails(ch05.check_frenet_frame(n_from_acceleration), partial=True)
+    r = assert_caught(ch05.check_frenet_frame(n_from_acceleration), partial=True)
     assert "`N`" in r.message and "twisted cubic" in r.message          # the helix has unit... constant speed
-    _fails(ch05.check_frenet_frame(kappa_without_tangential_part), partial=True)
+    assert_caught(ch05.check_frenet_frame(kappa_without_tangential_part), partial=True)
     assert "`kappa`" in ch05.check_frenet_frame(kappa_without_tangential_part).message
-    _fails(ch05.check_frenet_frame(outward_normal), partial=False)
-    _fails(ch05.check_frenet_frame(binormal_not_normalized), partial=False)
+    assert_caught(ch05.check_frenet_frame(outward_normal), partial=False)
+    assert_caught(ch05.check_frenet_frame(binormal_not_normalized), partial=False)
     r = ch05.check_frenet_frame(lambda curve, t: S5.my_frenet_frame(curve, t)[:3])
     assert not r and "expected a tuple (kappa, T, N, B)" in r.message
 
@@ -118,12 +95,12 @@ def test_ch05_arc_length_parameters_wrong_answers():
     def from_the_end(curve, s):
         return S5.my_arc_length_parameters(curve, S5.my_arc_length(curve) - np.asarray(s))
 
-    r = _fails(ch05.check_arc_length_parameters(proportional), partial=True)
+    r = assert_caught(ch05.check_arc_length_parameters(proportional), partial=True)
     assert r.outcomes[0].passed and not r.outcomes[1].passed          # circle right, ellipse wrong
-    r = _fails(ch05.check_arc_length_parameters(offset_from_start), partial=True)
+    r = assert_caught(ch05.check_arc_length_parameters(offset_from_start), partial=True)
     assert "parabola" in r.message
-    _fails(ch05.check_arc_length_parameters(coarse_table), partial=True)
-    _fails(ch05.check_arc_length_parameters(from_the_end))
+    assert_caught(ch05.check_arc_length_parameters(coarse_table), partial=True)
+    assert_caught(ch05.check_arc_length_parameters(from_the_end))
 
 
 def test_ch06_discrete_curvature_wrong_answers():
@@ -146,12 +123,12 @@ def test_ch06_discrete_curvature_wrong_answers():
         k = S6.my_discrete_curvature(P, closed)
         return np.roll(k, 1)
 
-    r = _fails(ch06.check_discrete_curvature(unsigned), partial=True)
+    r = assert_caught(ch06.check_discrete_curvature(unsigned), partial=True)
     assert "clockwise square" in r.message
-    r = _fails(ch06.check_discrete_curvature(outgoing_edge_only), partial=True)
+    r = assert_caught(ch06.check_discrete_curvature(outgoing_edge_only), partial=True)
     assert r.outcomes[0].passed                       # equal edges: the square cannot tell
-    _fails(ch06.check_discrete_curvature(forgot_half), partial=False)
-    _fails(ch06.check_discrete_curvature(shifted_by_one), partial=True)
+    assert_caught(ch06.check_discrete_curvature(forgot_half), partial=False)
+    assert_caught(ch06.check_discrete_curvature(shifted_by_one), partial=True)
     r = ch06.check_discrete_curvature(lambda P, closed: S6.my_discrete_curvature(P, True))   # ignores `closed`
     assert not r and "open" in r.message and "shape" in r.message
 
@@ -187,10 +164,10 @@ def test_ch06_curve_shortening_flow_wrong_answers():
             X = X + h * (T - np.roll(T, 1, 0)) / dual0[:, None]
         return X
 
-    _fails(ch06.check_curve_shortening_flow(uniform_laplacian), partial=False)
-    _fails(ch06.check_curve_shortening_flow(no_dual_length), partial=False)
-    _fails(ch06.check_curve_shortening_flow(growing), partial=False)
-    r = _fails(ch06.check_curve_shortening_flow(lengths_frozen), partial=True)
+    assert_caught(ch06.check_curve_shortening_flow(uniform_laplacian), partial=False)
+    assert_caught(ch06.check_curve_shortening_flow(no_dual_length), partial=False)
+    assert_caught(ch06.check_curve_shortening_flow(growing), partial=False)
+    r = assert_caught(ch06.check_curve_shortening_flow(lengths_frozen), partial=True)
     assert r.outcomes[0].passed and r.outcomes[1].passed and "10 steps" in r.message
 
 

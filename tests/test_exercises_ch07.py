@@ -1,27 +1,12 @@
 """Chapter 7's core exercises: the instructor solutions pass, plausible wrong answers fail (with partial credit)."""
-import importlib.util
-from pathlib import Path
 
 import numpy as np
 
 from geomlab.exercises import ch07
 
-SOL = Path(__file__).resolve().parents[1] / "instructor" / "solutions" / "ch07.py"
-_spec = importlib.util.spec_from_file_location("_sol_ch07", SOL)
-S7 = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(S7)
+from exercise_support import assert_caught, solution_module
 
-
-def _fails(result, *, partial=None):
-    """A wrong answer: implemented, FAIL naming a case; ``partial``: strictly between 0 and all points."""
-    assert not result and result.implemented, str(result)
-    assert "case " in result.message and 'ch07.cases("' in result.message, result.message
-    assert not result.forbidden_calls
-    if partial is True:
-        assert 0 < result.cases_passed < result.n_cases and 0 < result.points < result.max_points, str(result)
-    if partial is False:
-        assert result.points == 0, str(result)
-    return result
+S7 = solution_module(7)
 
 
 def _dot(a, b):
@@ -57,14 +42,14 @@ def test_principal_curvatures_solution_and_knobs():
 
 def test_principal_curvatures_wrong_answers():
     chk = ch07.check_principal_curvatures
-    r = _fails(chk(lambda s, u, v: _principal(s, u, v, sign=+1.0)))      # the notes' L = s_uu . n
+    r = assert_caught(chk(lambda s, u, v: _principal(s, u, v, sign=+1.0)))      # the notes' L = s_uu . n
     assert "`k1`" in r.message
-    r = _fails(chk(lambda s, u, v: _principal(s, u, v, use_first=False)), partial=False)   # eigen of II alone
-    r = _fails(chk(lambda s, u, v: _principal(s, u, v, solver="eigh")), partial=True)      # I^-1 II is not symmetric
+    r = assert_caught(chk(lambda s, u, v: _principal(s, u, v, use_first=False)), partial=False)   # eigen of II alone
+    r = assert_caught(chk(lambda s, u, v: _principal(s, u, v, solver="eigh")), partial=True)      # I^-1 II is not symmetric
     assert r.outcomes[0].passed                                          # torus: F = M = 0, diagonal
-    _fails(chk(lambda s, u, v: _principal(s, u, v, normalize=False)), partial=False)
+    assert_caught(chk(lambda s, u, v: _principal(s, u, v, normalize=False)), partial=False)
     assert "not a unit vector" in chk(lambda s, u, v: _principal(s, u, v, normalize=False)).message
-    _fails(chk(lambda s, u, v: _principal(s, u, v, ascending=True)), partial=False)
+    assert_caught(chk(lambda s, u, v: _principal(s, u, v, ascending=True)), partial=False)
     r = chk(lambda s, u, v: S7.my_principal_curvatures(s, u, v)[:2] + (np.zeros((len(u), 2)),) * 2)
     assert not r and "shape" in r.message and "3D unit vectors" in r.message                  # parameter-space directions
 
@@ -87,10 +72,10 @@ def test_surface_area_wrong_answers():
         return float((0.25 * (b - a) * (e - c) if jacobian else 1.0) * (w @ f @ w))
 
     right = lambda E, F, G: np.sqrt(E * G - F * F)  # noqa: E731
-    r = _fails(chk(lambda s, dom: gauss(s, dom, 40, lambda E, F, G: np.sqrt(E * G))), partial=True)   # forgot F^2
+    r = assert_caught(chk(lambda s, dom: gauss(s, dom, 40, lambda E, F, G: np.sqrt(E * G))), partial=True)   # forgot F^2
     assert r.outcomes[0].passed and "ellipsoid" in r.message              # the torus has F = 0
-    _fails(chk(lambda s, dom: gauss(s, dom, 40, right, jacobian=False)), partial=False)   # [-1, 1]^2 weights only
-    r = _fails(chk(lambda s, dom: gauss(s, s.domain.tolist(), 40, right)), partial=True)  # ignores `domain`
+    assert_caught(chk(lambda s, dom: gauss(s, dom, 40, right, jacobian=False)), partial=False)   # [-1, 1]^2 weights only
+    r = assert_caught(chk(lambda s, dom: gauss(s, s.domain.tolist(), 40, right)), partial=True)  # ignores `domain`
     assert r.outcomes[0].passed and r.outcomes[1].passed and "saddle" in r.message
 
     def midpoint(surface, domain, n=20):                # midpoint rule, 20 x 20: not accurate enough
@@ -101,7 +86,7 @@ def test_surface_area_wrong_answers():
         d = surface.derivatives(U, W)
         return float(np.linalg.norm(np.cross(d["s_u"], d["s_v"]), axis=-1).sum() * (b - a) * (e - c) / n ** 2)
 
-    r = _fails(chk(midpoint), partial=True)
+    r = assert_caught(chk(midpoint), partial=True)
     assert r.outcomes[0].passed                          # periodic torus: the midpoint rule is spectrally accurate
     assert "differs from the reference" in r.message
 

@@ -1,28 +1,13 @@
 """Chapter 8's core exercises: the instructor solutions pass, plausible wrong answers fail (with partial credit)."""
-import importlib.util
-from pathlib import Path
 
 import numpy as np
 
 from geomlab import ddg
 from geomlab.exercises import ch08
 
-SOL = Path(__file__).resolve().parents[1] / "instructor" / "solutions" / "ch08.py"
-_spec = importlib.util.spec_from_file_location("_sol_ch08", SOL)
-S8 = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(S8)
+from exercise_support import assert_caught, solution_module
 
-
-def _fails(result, *, partial=None):
-    """A wrong answer: implemented, FAIL naming a case; ``partial``: strictly between 0 and all points."""
-    assert not result and result.implemented, str(result)
-    assert "case " in result.message, result.message
-    assert not result.forbidden_calls
-    if partial is True:
-        assert 0 < result.cases_passed < result.n_cases and 0 < result.points < result.max_points, str(result)
-    if partial is False:
-        assert result.points == 0, str(result)
-    return result
+S8 = solution_module(8)
 
 
 def _corner_data(V, F):
@@ -63,13 +48,13 @@ def test_mixed_voronoi_areas_solution_and_knobs():
 
 def test_mixed_voronoi_areas_wrong_answers():
     chk = ch08.check_mixed_voronoi_areas
-    r = _fails(chk(lambda V, F: _areas(V, F, rule="voronoi")), partial=True)        # forgot the obtuse rule
+    r = assert_caught(chk(lambda V, F: _areas(V, F, rule="voronoi")), partial=True)        # forgot the obtuse rule
     assert "one obtuse triangle" in r.message and "Inputs: ([[" in r.message      # small inputs are printed
-    _fails(chk(lambda V, F: _areas(V, F, rule="barycentric")), partial=False)
-    _fails(chk(lambda V, F: _areas(V, F, rule="swapped")), partial=True)
-    _fails(chk(lambda V, F: _areas(V, F, rule="per_corner")), partial=True)
-    _fails(chk(lambda V, F: _areas(V, F, factor=4.0)), partial=True)               # 1/4 instead of 1/8
-    _fails(chk(lambda V, F: _areas(V, F, own_cot=True)), partial=True)
+    assert_caught(chk(lambda V, F: _areas(V, F, rule="barycentric")), partial=False)
+    assert_caught(chk(lambda V, F: _areas(V, F, rule="swapped")), partial=True)
+    assert_caught(chk(lambda V, F: _areas(V, F, rule="per_corner")), partial=True)
+    assert_caught(chk(lambda V, F: _areas(V, F, factor=4.0)), partial=True)               # 1/4 instead of 1/8
+    assert_caught(chk(lambda V, F: _areas(V, F, own_cot=True)), partial=True)
     r = chk(lambda V, F: _areas(V, F, rule="voronoi"), hidden=True)
     assert any(not o.passed and o.hidden for o in r.outcomes)
 
@@ -102,11 +87,11 @@ def test_mean_curvature_normal_wrong_answers():
     chk = ch08.check_mean_curvature_normal
     assert chk(S8.my_mean_curvature_normal, hidden=True)
     assert chk(lambda V, F: _hn(V, F), hidden=True)
-    r = _fails(chk(lambda V, F: _hn(V, F, sign=-1.0)), partial=False)             # points inwards
+    r = assert_caught(chk(lambda V, F: _hn(V, F, sign=-1.0)), partial=False)             # points inwards
     assert "icosphere(2), radius 2" in r.message
-    _fails(chk(lambda V, F: _hn(V, F, half=False)), partial=False)                # -M^-1 L x = 2 H n
-    _fails(chk(lambda V, F: _hn(V, F, area="barycentric")), partial=False)        # the wrong cell
-    _fails(chk(lambda V, F: _hn(V, F, weights="uniform")), partial=False)         # the umbrella operator
+    assert_caught(chk(lambda V, F: _hn(V, F, half=False)), partial=False)                # -M^-1 L x = 2 H n
+    assert_caught(chk(lambda V, F: _hn(V, F, area="barycentric")), partial=False)        # the wrong cell
+    assert_caught(chk(lambda V, F: _hn(V, F, weights="uniform")), partial=False)         # the umbrella operator
     r = chk(lambda V, F: _hn(V, F, guard=False))                                  # NaN at an unused vertex
     assert r                                                                       # visible cases: no unused vertex
     r = chk(lambda V, F: _hn(V, F, guard=False), hidden=True)

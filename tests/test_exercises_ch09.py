@@ -3,8 +3,6 @@
 The reference solutions (``instructor/solutions/ch09.py``) are the starting point of
 each wrong answer: one typical mistake is put into a correct assembly.
 """
-import importlib.util
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -12,17 +10,10 @@ import scipy.sparse as sp
 
 from geomlab.exercises import ch09
 
-ROOT = Path(__file__).resolve().parents[1]
+from exercise_support import solution_module
 
 
-def _solutions():
-    spec = importlib.util.spec_from_file_location("geomlab_solutions_ch09_t", ROOT / "instructor" / "solutions" / "ch09.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
-
-
-sol = _solutions()
+sol = solution_module(9)
 
 
 def _cot(a, b):

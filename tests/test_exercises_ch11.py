@@ -2,8 +2,6 @@
 
 Each wrong answer is a correct solution (``instructor/solutions/ch11.py``) with one typical mistake.
 """
-import importlib.util
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -14,17 +12,10 @@ from geomlab import parametrization as P
 from geomlab.exercises import ch11
 from geomlab.laplacian import cotan_laplacian, uniform_laplacian
 
-ROOT = Path(__file__).resolve().parents[1]
+from exercise_support import solution_module
 
 
-def _solutions():
-    spec = importlib.util.spec_from_file_location("geomlab_solutions_ch11_t", ROOT / "instructor" / "solutions" / "ch11.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
-
-
-sol = _solutions()
+sol = solution_module(11)
 
 
 # ----------------------------------------------------------------------------- tutte_embedding

@@ -2,8 +2,6 @@
 
 Each wrong answer is a correct solution (``instructor/solutions/ch12.py``) with one typical mistake.
 """
-import importlib.util
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -12,17 +10,10 @@ import scipy.sparse as sp
 from geomlab.exercises import ch12
 from geomlab.laplacian import cotan_laplacian, mass_matrix, uniform_laplacian
 
-ROOT = Path(__file__).resolve().parents[1]
+from exercise_support import solution_module
 
 
-def _solutions():
-    spec = importlib.util.spec_from_file_location("geomlab_solutions_ch12_t", ROOT / "instructor" / "solutions" / "ch12.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
-
-
-sol = _solutions()
+sol = solution_module(12)
 
 
 # ----------------------------------------------------------------------------- laplacian_editing

@@ -4,8 +4,6 @@ The reference solutions pass (``tests/test_exercise_registry.py``); here each
 core exercise gets the mistakes a student is likely to make, and a function
 right on some cases only earns partial credit.
 """
-import importlib.util
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -13,20 +11,16 @@ import pytest
 from geomlab import splines
 from geomlab.exercises import ch13
 
-ROOT = Path(__file__).resolve().parents[1]
-_spec = importlib.util.spec_from_file_location("geomlab_solutions_ch13_tests", ROOT / "instructor/solutions/ch13.py")
-sol = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(sol)
+from exercise_support import assert_caught, solution_module
+
+sol = solution_module(13)
 
 pytestmark = pytest.mark.filterwarnings("ignore::RuntimeWarning")   # the wrong answers divide by zero
 
 
 def _fails(result, *, partial=False):
-    assert not result and result.implemented, str(result)
-    assert "case " in result.message, result.message
-    if partial:
-        assert 0 < result.cases_passed < result.n_cases and 0 < result.points < result.max_points, str(result)
-    return result
+    """Caught; ``partial=True``: right on some cases only."""
+    return assert_caught(result, partial=True if partial else None)
 
 
 def _last_nonempty(U, p, n):

@@ -5,8 +5,6 @@ core exercise gets the mistakes a student is likely to make, and a function
 right on some cases only earns partial credit.  The warm-ups keep their
 earlier behaviour (geomlab's own functions pass, wrong ones fail).
 """
-import importlib.util
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -16,18 +14,14 @@ from geomlab.geodesics.polyhedral import total_angle
 from geomlab.geodesics.tracing import Tracer
 from geomlab.meshpoint import MeshPoint
 
-ROOT = Path(__file__).resolve().parents[1]
-_spec = importlib.util.spec_from_file_location("geomlab_solutions_ch14_tests", ROOT / "instructor/solutions/ch14.py")
-sol = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(sol)
+from exercise_support import assert_caught, solution_module
+
+sol = solution_module(14)
 
 
 def _fails(result, *, partial=False):
-    assert not result and result.implemented, str(result)
-    assert "case " in result.message, result.message
-    if partial:
-        assert 0 < result.cases_passed < result.n_cases and 0 < result.points < result.max_points, str(result)
-    return result
+    """Caught; ``partial=True``: right on some cases only."""
+    return assert_caught(result, partial=True if partial else None)
 
 
 # ----------------------------------------------------------------------------- a tracer with a pluggable edge rule

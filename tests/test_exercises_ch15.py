@@ -2,8 +2,6 @@
 from __future__ import annotations
 
 import heapq
-import importlib.util
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -13,26 +11,10 @@ import scipy.sparse.linalg as spla
 from geomlab.exercises import ch15
 from geomlab.laplacian import cotan_laplacian, mass_matrix
 
-ROOT = Path(__file__).resolve().parents[1]
+from exercise_support import assert_caught, solution_module
 
 
-def _solutions():
-    spec = importlib.util.spec_from_file_location("geomlab_solutions_ch15_t", ROOT / "instructor/solutions/ch15.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
-
-
-SOL = _solutions()
-
-
-def _assert_caught(r, *, partial=None):
-    assert not r and r.implemented, str(r)
-    assert str(r).startswith("FAIL") and "case " in r.message, str(r)
-    if partial is True:
-        assert 0 < r.cases_passed < r.n_cases and 0 < r.points < r.max_points, str(r)
-    elif partial is False:
-        assert r.cases_passed == 0 and r.points == 0, str(r)
+SOL = solution_module(15)
 
 
 # ----------------------------------------------------------------------------- dijkstra
@@ -113,12 +95,12 @@ def dijkstra_calls_geomlab(V, F, sources):
     (dijkstra_big_number_for_unreachable, True), (dijkstra_fifo_queue, None), (dijkstra_chord, None)])
 def test_dijkstra_wrong_answers_fail(wrong, partial):
     r = ch15.check_dijkstra(wrong, hidden=True)
-    _assert_caught(r, partial=partial)
+    assert_caught(r, partial=partial)
 
 
 def test_dijkstra_partial_credit_names_a_reproducible_case():
     r = ch15.check_dijkstra(dijkstra_first_source_only)
-    _assert_caught(r, partial=True)
+    assert_caught(r, partial=True)
     assert 'ch15.cases("dijkstra")[1]' in r.message          # the torus with two sources
     V, F, s = ch15.cases("dijkstra")[1].args
     assert np.abs(dijkstra_first_source_only(V, F, s) - ch15.DIJKSTRA.reference(V, F, s)).max() > 0.1
@@ -177,20 +159,20 @@ HEAT_WRONG = {
 @pytest.mark.parametrize("label", list(HEAT_WRONG))
 def test_heat_method_wrong_answers_fail(label):
     r = ch15.check_heat_method(lambda V, F, s: _heat(V, F, s, **HEAT_WRONG[label]), hidden=True)
-    _assert_caught(r)
+    assert_caught(r)
 
 
 def test_heat_method_unshifted_solution_gets_partial_credit():
     """Pinned at vertex 0 and never shifted: right only where the source is vertex 0."""
     r = ch15.check_heat_method(lambda V, F, s: _heat(V, F, s, pin="zero", shift=None))
-    _assert_caught(r, partial=True)
+    assert_caught(r, partial=True)
     assert r.outcomes[0].passed and not r.outcomes[1].passed
     assert 'ch15.cases("heat_method")[1]' in r.message
 
 
 def test_heat_method_shift_by_mean_is_right_for_one_source():
     r = ch15.check_heat_method(lambda V, F, s: _heat(V, F, s, shift="mean"))
-    _assert_caught(r, partial=True)                          # the ellipsoid has two sources
+    assert_caught(r, partial=True)                          # the ellipsoid has two sources
 
 
 def test_heat_method_reference_is_forbidden_even_when_thrown_away():

@@ -1,8 +1,6 @@
 """Chapter 16's core exercises catch plausible wrong answers, with partial credit and a named case."""
 from __future__ import annotations
 
-import importlib.util
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -10,26 +8,10 @@ import pytest
 from geomlab.exercises import ch16
 from geomlab.splines import bezier
 
-ROOT = Path(__file__).resolve().parents[1]
+from exercise_support import assert_caught, solution_module
 
 
-def _solutions():
-    spec = importlib.util.spec_from_file_location("geomlab_solutions_ch16_t", ROOT / "instructor/solutions/ch16.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
-
-
-SOL = _solutions()
-
-
-def _assert_caught(r, *, partial=None):
-    assert not r and r.implemented, str(r)
-    assert str(r).startswith("FAIL") and "case " in r.message, str(r)
-    if partial is True:
-        assert 0 < r.cases_passed < r.n_cases and 0 < r.points < r.max_points, str(r)
-    elif partial is False:
-        assert r.cases_passed == 0 and r.points == 0, str(r)
+SOL = solution_module(16)
 
 
 # ----------------------------------------------------------------------------- geodesic de Casteljau
@@ -88,12 +70,12 @@ def casteljau_calls_bezier(control_points, depth, midpoint):
     (casteljau_junction_twice, False), (casteljau_one_level_short, False), (casteljau_corner_cutting, False)])
 def test_geodesic_de_casteljau_wrong_answers_fail(wrong, partial):
     r = ch16.check_geodesic_de_casteljau(wrong, hidden=True)
-    _assert_caught(r, partial=partial)
+    assert_caught(r, partial=partial)
 
 
 def test_geodesic_de_casteljau_euclidean_midpoints_pass_only_in_the_plane():
     r = ch16.check_geodesic_de_casteljau(casteljau_euclidean_midpoints)
-    _assert_caught(r, partial=True)
+    assert_caught(r, partial=True)
     assert r.outcomes[0].passed and "flat disk" in r.outcomes[0].label
     assert 'ch16.cases("geodesic_de_casteljau")[1]' in r.message
 
@@ -178,7 +160,7 @@ def circle_crashes_when_empty(V, F, d, r):
     (circle_points_not_segments, None), (circle_one_corner_inside_only, None), (circle_crashes_when_empty, True)])
 def test_geodesic_circle_wrong_answers_fail(wrong, partial):
     r = ch16.check_geodesic_circle(wrong, hidden=True)
-    _assert_caught(r, partial=partial)
+    assert_caught(r, partial=partial)
 
 
 def test_geodesic_circle_wrong_answers_pass_at_most_the_empty_case():
