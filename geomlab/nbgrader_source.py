@@ -49,7 +49,8 @@ def _solution_parts(path: Path) -> tuple[str, dict]:
     lines = text.splitlines(keepends=True)
     support, bodies = [], {}
     for node in tree.body:
-        seg = "".join(lines[node.lineno - 1 - len(getattr(node, "decorator_list", [])): node.end_lineno])
+        first_line = min([node.lineno] + [d.lineno for d in getattr(node, "decorator_list", [])])
+        seg = "".join(lines[first_line - 1: node.end_lineno])
         if isinstance(node, ast.FunctionDef) and node.name.startswith("my_"):
             first = node.body[0]
             start = first.lineno - 1

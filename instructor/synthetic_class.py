@@ -36,17 +36,17 @@ def _code(src: str) -> dict:
 
 
 def submission(chapter: int, kind: str, *, exercises, loop_top_level: bool = False,
-               only: tuple | None = None) -> dict:
+               only_exercise_cells: bool = False) -> dict:
     """The chapter notebook with the stubs answered according to ``kind``.
 
-    ``only`` limits the notebook to its first code cell (the imports) plus the
+    ``only_exercise_cells`` limits the notebook to its first code cell (the imports) plus the
     exercise cells, for fast tests.
     """
     nb = _notebook(chapter)
     solution = (ROOT / "instructor" / "solutions" / f"ch{chapter:02d}.py").read_text(encoding="utf-8")
     stubs = {e.stub for e in exercises}
     cells = nb["cells"]
-    if only is not None:
+    if only_exercise_cells:
         first = next(i for i, c in enumerate(cells) if c["cell_type"] == "code")
         cells = [cells[first]] + [c for c in cells if c["cell_type"] == "code"
                                   and any(f"def {s}(" in "".join(c["source"]) or f"({s})" in "".join(c["source"])
@@ -104,7 +104,7 @@ def build(out, *, chapter: int = 9, students: int = 30, only_exercise_cells: boo
     for k, kind in enumerate(mix):
         student = f"student{k + 1:02d}-{kind}"
         nb = submission(chapter, kind, exercises=exercises, loop_top_level=(kind == "loops" and k % 2 == 1),
-                        only=() if only_exercise_cells else None)
+                        only_exercise_cells=only_exercise_cells)
         name = f"{chapter:02d}-submission.ipynb"
         target = out / student / name if k % 2 else out / f"{student}.ipynb"   # both layouts
         target.parent.mkdir(parents=True, exist_ok=True)

@@ -334,6 +334,7 @@ class _CallWatcher:
 
     def __enter__(self):
         self._previous = sys.getprofile()
+        self._previous_threads = threading.getprofile()
         if self.active:
             sys.setprofile(self._hook)
             threading.setprofile(self._hook)
@@ -344,7 +345,7 @@ class _CallWatcher:
             if sys.getprofile() != self._hook:           # the student's code switched the watch off
                 self.seen["sys.setprofile (the checker's call watch was switched off)"] = None
             sys.setprofile(self._previous)
-            threading.setprofile(self._previous)
+            threading.setprofile(self._previous_threads)
         return False
 
 
@@ -551,6 +552,7 @@ class Exercise:
     prepare: Callable | None = None
     time_limit: float = 60.0
     forbids: tuple = ()
+    _memo: dict = field(default_factory=dict, init=False, repr=False, compare=False)
 
     def __post_init__(self):
         if self.kind not in KINDS:
@@ -560,14 +562,24 @@ class Exercise:
         if self.kind == "core" and not self.reimplements:
             raise ValueError(f"{self.name}: a core exercise must list what it reimplements")
 
+    def _built_cases(self, hidden: bool) -> tuple:
+        """The cases, built once per exercise and kind (``check_function`` copies their arguments per call)."""
+        memo = self._memo
+        if hidden not in memo:
+            memo[hidden] = tuple(self.make_cases(hidden))
+        return memo[hidden]
+
     def cases(self, *, hidden: bool = False) -> list:
-        """The cases of the check: the visible ones (those printed in a FAIL), plus hidden ones."""
-        return list(self.make_cases(hidden))
+        """The cases of the check: the visible ones (those printed in a FAIL), plus hidden ones.
+
+        A copy: changing its arrays does not change what the check runs.
+        """
+        return copy.deepcopy(list(self._built_cases(hidden)))
 
     def check(self, student, *, hidden: bool = False, time_limit: float | None = None) -> CheckResult:
         """Run the student's function on every case; see :func:`check_function`."""
-        visible = self.make_cases(False)
-        cases = self.make_cases(True) if hidden else visible
+        visible = self._built_cases(False)
+        cases = self._built_cases(True) if hidden else visible
         f = self.prepare(student) if (self.prepare is not None and callable(student)) else student
         return check_function(f, self.reference, cases, name=self.name, compare=self.compare,
                               forbidden=self.reimplements if self.kind == "core" else (),
