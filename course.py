@@ -25,13 +25,13 @@ VENV = ROOT / ".venv"
 BIN = VENV / ("Scripts" if os.name == "nt" else "bin")
 PY = BIN / ("python.exe" if os.name == "nt" else "python")
 FIRST_NOTEBOOK = "notebooks/00-course-map.ipynb"
-#: what ``lab`` installs: the course with its compiled accelerators (numba, cholespy)
+#: what ``lab`` installs: the course with its compiled accelerators (numba)
 LAB_EXTRAS = "accel"
 #: what ``test`` installs: + the test tools and references, + JupyterHub and nbgitpuller (tests/test_hub.py),
 #: + nbgrader (tests/test_nbgrader.py)
 TEST_EXTRAS = "test,accel,hub,grading"
-#: the tests run a second time with numba/cholespy hidden (tests/hide_accelerators.py): the fallbacks
-FALLBACK_TESTS = ("tests/test_fallbacks.py", "tests/test_linalg.py", "tests/test_geodesics_heat.py", "tests/test_smoothing.py",
+#: the tests run a second time with numba hidden (tests/hide_accelerators.py): the fallbacks
+FALLBACK_TESTS = ("tests/test_fallbacks.py", "tests/test_linalg.py", "tests/test_sparse_ldl.py", "tests/test_geodesics_heat.py", "tests/test_smoothing.py",
                   "tests/test_geodesics_graphs.py", "tests/test_deformation.py", "tests/test_parametrization.py",
                   "tests/test_widgets_geodesic.py")
 
@@ -122,7 +122,7 @@ def test(args) -> int:
     env = dict(os.environ, PYTHONHASHSEED="0", MPLBACKEND="Agg")
     # package tests + every docstring example + the browser suite (tests/browser) + the hub (tests/test_hub.py)
     rc = run(PY, "-m", "pytest", "--doctest-modules", "geomlab", "tests", *args, env=env)
-    # the fallbacks a base install (no numba, no cholespy) runs: scipy splu, pure-Python graph searches
+    # the fallbacks a base install (no numba) runs: scipy splu, pure-Python graph searches
     env_fb = dict(env, PYTHONPATH=os.pathsep.join(filter(None, [str(ROOT / "tests"), env.get("PYTHONPATH")])))
     rc_fb = run(PY, "-m", "pytest", "-p", "no:cacheprovider", "-p", "hide_accelerators", *FALLBACK_TESTS, *args,
                 env=env_fb)

@@ -1,4 +1,4 @@
-"""The optional accelerators: numba (compiled kernels) and cholespy (sparse Cholesky).
+"""The optional accelerator: numba (compiled kernels, among them the sparse LDL^T of geomlab.sparse_ldl).
 
 Both are an optional extra (``pip install "geomlab[accel]"``); without them every algorithm
 runs through its pure-Python / scipy path.  The modules with a compiled kernel ask

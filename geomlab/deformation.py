@@ -34,8 +34,8 @@ component needing a constraint); every connected component that has faces
 needs at least one handle or fixed vertex.
 
 Every solver class validates its input once and keeps its sparse Cholesky
-factorization (the shared helper of :mod:`geomlab.smoothing`: cholespy when
-installed, else SuperLU), so ``deform`` only performs back-substitutions.
+factorization (:class:`geomlab.linalg.SPDSolver`: the compiled LDL^T of
+:mod:`geomlab.sparse_ldl`, else SuperLU), so ``deform`` only performs back-substitutions.
 
 References
 ----------

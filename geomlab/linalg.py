@@ -25,29 +25,20 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from ._validate import as_choice, as_nonnegative_int, as_positive
+from .accel import numba_available
+from .sparse_ldl import NotPositiveDefinite, SymbolicLDL, ldl_factorize
 
 __all__ = ["SPDSolver"]
 
 _HINT = ("typical causes are unreferenced (isolated) vertices or a disconnected system without constraints")
 
 
-def _lower_triangle(A):
-    """``sp.tril(A).tocsr()`` of a CSR matrix (the same arrays), without the COO round trip on canonical input."""
-    if not A.has_canonical_format:
-        return sp.tril(A).tocsr()
-    n = A.shape[0]
-    rows = np.repeat(np.arange(n, dtype=A.indices.dtype), np.diff(A.indptr))
-    keep = A.indices <= rows
-    indptr = np.zeros(n + 1, dtype=A.indptr.dtype)
-    np.cumsum(np.bincount(rows[keep], minlength=n), out=indptr[1:])
-    return sp.csr_matrix((A.data[keep], A.indices[keep], indptr), shape=A.shape)
-
-
 class SPDSolver:
-    """Solve ``A x = b`` for a fixed sparse SPD matrix; Cholesky (cholespy) or warm-started PCG.
+    """Solve ``A x = b`` for a fixed sparse SPD matrix; sparse ``LDL^T`` or warm-started PCG.
 
-    ``method="cholesky"`` factorizes once (cholespy's sparse Cholesky when it is
-    installed, else SuperLU); ``"cg"`` runs a Jacobi-preconditioned conjugate
+    ``method="cholesky"`` factorizes once: the compiled :math:`LDL^T` of
+    :mod:`geomlab.sparse_ldl` when numba is installed (``backend == "ldl"``), else
+    SuperLU (``"scipy-splu"``); ``"cg"`` runs a Jacobi-preconditioned conjugate
     gradient on all right-hand sides at once, warm-started from ``x0``, and
     falls back to the factorization if it has not converged after ``maxiter``.
 
@@ -60,6 +51,16 @@ class SPDSolver:
     symmetry_rtol : float
         Accepted asymmetry relative to the largest entry,
         ``max|A - A^T| <= symmetry_rtol * max|A|``.
+    analysis : geomlab.sparse_ldl.SymbolicLDL, optional
+        The ordering and symbolic analysis of ``A``'s sparsity pattern, to reuse (another
+        solver's :attr:`analysis`, or its :meth:`~geomlab.sparse_ldl.SymbolicLDL.submatrix`):
+        matrices of one pattern then share one fill-reducing ordering.  Ignored by the SuperLU
+        fallback.
+
+    Attributes
+    ----------
+    backend : {"ldl", "scipy-splu"} or None (CG that has not needed the factorization)
+    analysis : SymbolicLDL or None, of the ``"ldl"`` backend.
 
     Raises
     ------
@@ -82,7 +83,7 @@ class SPDSolver:
     """
 
     def __init__(self, A, *, method: str = "cholesky", rtol: float = 1e-9, maxiter: int = 2000,
-                 symmetry_rtol: float = 1e-10):
+                 symmetry_rtol: float = 1e-10, analysis=None):
         as_choice(method, ("cholesky", "cg"), name="method")
         self.rtol = as_positive(rtol, name="rtol")
         self.maxiter = as_nonnegative_int(maxiter, name="maxiter", minimum=1)
@@ -94,6 +95,9 @@ class SPDSolver:
         if A.dtype.kind not in "iuf":
             raise ValueError(f"A: expected a real matrix, got dtype {A.dtype}")
         self.A = sp.csr_matrix(A, dtype=np.float64)
+        if not self.A.has_canonical_format:              # sorted indices, duplicates summed: one pattern per matrix
+            self.A = self.A.copy()
+            self.A.sum_duplicates()
         n = self.A.shape[0]
         if self.A.shape[0] != self.A.shape[1]:
             raise ValueError(f"A: expected a square matrix, got shape {self.A.shape}")
@@ -102,6 +106,10 @@ class SPDSolver:
         self.backend = None
         self.method = method
         self._chol = None
+        self.analysis = None
+        if analysis is not None and not isinstance(analysis, SymbolicLDL):
+            raise ValueError(f"analysis: expected a geomlab.sparse_ldl.SymbolicLDL, got {type(analysis).__name__}")
+        self._analysis = analysis
         self.n = n
         if n == 0:
             self._dinv = np.zeros(0)
@@ -145,9 +153,7 @@ class SPDSolver:
 
     def _factorize(self):
         n = self.A.shape[0]
-        try:
-            import cholespy
-        except ImportError:                              # no accel extra: tests/test_fallbacks.py (hidden pass)
+        if not numba_available():                        # no accel extra: tests/test_fallbacks.py (hidden pass)
             # symmetric mode, no pivoting: LU = P A P^T with U's diagonal the pivots of LDL^T, all > 0
             # exactly when A is positive definite (a row exchange means a zero pivot: not definite either)
             try:
@@ -162,20 +168,17 @@ class SPDSolver:
             self._chol = lambda B: lu.solve(B)
             self.backend = "scipy-splu"
             return
-        Lo = _lower_triangle(self.A)
         try:
-            s = cholespy.CholeskySolverD(n, Lo.indptr.astype(np.int32), Lo.indices.astype(np.int32),
-                                         np.ascontiguousarray(Lo.data, dtype=np.float64), cholespy.MatrixType.CSR)
-        except (ValueError, RuntimeError) as exc:
-            raise ValueError(f"A: the {n}x{n} matrix is not positive definite ({exc}); {_HINT}") from None
-        self.backend = "cholespy"
-
-        def solve(B):
-            B = np.ascontiguousarray(B, dtype=np.float64)
-            X = np.zeros_like(B)
-            s.solve(B, X)
-            return X
-        self._chol = solve
+            analysis = self._analysis if self._analysis is not None else SymbolicLDL(self.A)
+            if not analysis.matches(self.A):
+                raise ValueError(f"analysis: of another sparsity pattern ({analysis.n}x{analysis.n}) than A "
+                                 f"({n}x{n}, {self.A.nnz} entries); expected the analysis of A's pattern")
+            factor = ldl_factorize(self.A, analysis)
+        except NotPositiveDefinite as exc:
+            raise ValueError(f"A: {exc}; {_HINT}") from None
+        self.analysis = analysis
+        self.backend = "ldl"
+        self._chol = factor.solve
 
     def _as_rhs(self, B, name):
         try:

@@ -36,8 +36,8 @@ Faces are counter-clockwise seen from outside, the boundary loop of
 every method here maps that loop counter-clockwise, so a valid
 parametrization has *positive* signed UV areas (:func:`uv_signed_areas`).
 
-Linear systems are solved with the shared sparse Cholesky helper of
-:mod:`geomlab.smoothing` (cholespy when installed, else SuperLU) when they are
+Linear systems are solved with the shared sparse Cholesky helper
+:class:`geomlab.linalg.SPDSolver` (the compiled LDL^T of :mod:`geomlab.sparse_ldl`, else SuperLU) when they are
 symmetric, and with SuperLU (:func:`scipy.sparse.linalg.splu`) otherwise
 (mean-value weights).
 

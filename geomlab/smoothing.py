@@ -371,8 +371,8 @@ class ImplicitSmoother:
     laplacian : {"cotan", "uniform", "intrinsic_delaunay"}
     boundary : {"fixed", "free"}
     solver : {"cholesky", "cg"}
-        "cholesky": factorize :math:`M - dt\,L_w` once (cholespy if installed,
-        else SuperLU) — best for many steps.  "cg": Jacobi-preconditioned
+        "cholesky": factorize :math:`M - dt\,L_w` once (the compiled LDL^T of
+        :mod:`geomlab.sparse_ldl`, else SuperLU) — best for many steps.  "cg": Jacobi-preconditioned
         conjugate gradient warm-started from the current positions — best for
         a single step on a large mesh; falls back to the factorization when it
         does not converge within 2000 iterations.

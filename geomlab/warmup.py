@@ -1,7 +1,7 @@
 """Compile the numba kernels once, into numba's on-disk cache (run by ``course.py`` after installing).
 
 The compiled kernels (graph searches, fast marching, exact geodesics, intrinsic Delaunay flips,
-the discrete geodesic graph, PCA normals) are built with ``numba.njit(cache=True)``: the first call on a machine compiles
+the discrete geodesic graph, PCA normals, the sparse LDL^T factorization) are built with ``numba.njit(cache=True)``: the first call on a machine compiles
 them (about half a minute in all on 2 cores) and every later process loads them from the cache in
 about a second.  Running this once at set-up time keeps that half minute out of the first
 notebook that needs a kernel, so that every notebook stays within its 30 s budget.
@@ -16,6 +16,12 @@ from __future__ import annotations
 import importlib.util
 import sys
 import time
+
+
+def _spd(L):
+    """``I - L`` (L negative semidefinite): a small SPD matrix with a mesh's pattern."""
+    import scipy.sparse as sp
+    return (sp.identity(L.shape[0], format="csr") - L).tocsr()
 
 
 def warm_up(log=print) -> list[str]:
@@ -37,6 +43,8 @@ def warm_up(log=print) -> list[str]:
     from .geodesics.fast_marching import FastMarching
     from .intrinsic import intrinsic_delaunay
     from .normal_estimation import pca_normals
+    from .laplacian import cotan_laplacian
+    from .sparse_ldl import SymbolicLDL, ldl_factorize
 
     V, F = meshgen.icosphere(1)
     Vd, Fd = meshgen.disk(4, 12)                    # obtuse angles: the unfolding kernel runs too
@@ -48,6 +56,8 @@ def warm_up(log=print) -> list[str]:
         "intrinsic Delaunay": lambda: intrinsic_delaunay(V, F, method="compiled"),
         "discrete geodesic graph": lambda: DiscreteGeodesicGraph(V, F, eps=0.1, method="compiled"),
         "PCA normals": lambda: pca_normals(V, k=6),
+        "sparse LDL^T": lambda: ldl_factorize(_spd(cotan_laplacian(V, F)),
+                                              SymbolicLDL(_spd(cotan_laplacian(V, F)), method="compiled")).solve([1.0] * len(V)),
     }
     done = []
     for name, step in steps.items():

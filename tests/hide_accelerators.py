@@ -2,7 +2,7 @@
 
 ``python3 course.py test`` runs a second, accelerator-free pass with
 ``-p hide_accelerators`` (and ``tests/`` on ``PYTHONPATH``): importing
-``numba``, ``llvmlite`` or ``cholespy`` raises ``ModuleNotFoundError``, exactly
+``numba`` or ``llvmlite`` raises ``ModuleNotFoundError``, exactly
 as in a base install (``pip install .`` without the ``accel`` extra), so the
 scipy ``splu`` and pure-Python/numpy paths are the ones exercised.
 ``GEOMLAB_ACCELERATORS_HIDDEN=1`` tells the tests which pass they are in.  Importing this
@@ -15,7 +15,7 @@ import importlib.abc
 import os
 import sys
 
-HIDDEN = ("numba", "llvmlite", "cholespy")
+HIDDEN = ("numba", "llvmlite")
 
 
 class _HideAccelerators(importlib.abc.MetaPathFinder):

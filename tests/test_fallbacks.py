@@ -1,7 +1,7 @@
 """The optional accelerators and their fallbacks give the same answers.
 
-Runs in both passes of ``python3 course.py test``: normally (numba and cholespy
-installed: the compiled Dijkstra/SLF-LLL kernels and cholespy's Cholesky) and
+Runs in both passes of ``python3 course.py test``: normally (numba installed: the
+compiled Dijkstra/SLF-LLL kernels and the compiled LDL^T of geomlab.sparse_ldl) and
 with the accelerators hidden (``-p hide_accelerators``: scipy's ``splu`` and
 the pure-Python/numpy graph searches), at the sizes where the accelerated path
 is normally chosen.  The answers are checked against independent references
@@ -27,12 +27,12 @@ HIDDEN = os.environ.get("GEOMLAB_ACCELERATORS_HIDDEN") == "1"
 
 def test_the_pass_is_what_it_says():
     if HIDDEN:
-        for m in ("numba", "cholespy", "llvmlite"):
+        for m in ("numba", "llvmlite"):
             with pytest.raises(ImportError):
                 __import__(m)
         assert not graphs._numba_available()
     else:
-        found = {m: importlib.util.find_spec(m) is not None for m in ("numba", "cholespy")}
+        found = {m: importlib.util.find_spec(m) is not None for m in ("numba",)}
         if not all(found.values()):
             pytest.skip(f"accelerators not installed ({found}): only the hidden pass applies")
         assert graphs._numba_available()
@@ -43,7 +43,7 @@ def test_spd_solver_backend_and_residual():
     V, F = data.load("scan")
     X = ImplicitSmoother(V, F, dt=1e-4)
     A = X._solver.A
-    assert X._solver.backend == ("scipy-splu" if HIDDEN else "cholespy")
+    assert X._solver.backend == ("scipy-splu" if HIDDEN else "ldl")
     B = rng.standard_normal((A.shape[0], 3))
     Y = X._solver.solve(B)
     assert np.linalg.norm(A @ Y - B) <= 1e-10 * np.linalg.norm(B)
@@ -69,7 +69,7 @@ def test_heat_method_on_a_sphere():
     V, F = meshgen.icosphere(5)                                 # 10 242 vertices
     V = V / np.linalg.norm(V, axis=1, keepdims=True)
     h = HeatSolver(V, F)
-    assert h.backend == ("scipy-splu" if HIDDEN else "cholespy")
+    assert h.backend == ("scipy-splu" if HIDDEN else "ldl")
     d = h.distance([0])
     exact = np.arccos(np.clip(V @ V[0], -1.0, 1.0))
     assert d[0] == pytest.approx(0.0, abs=1e-12)

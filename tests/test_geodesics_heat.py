@@ -135,7 +135,7 @@ def test_nonmanifold_accepted():
 
 def test_backend_is_reported():
     V, F = icosphere(1)
-    assert HeatSolver(V, F).backend in ("cholespy", "scipy-splu")
+    assert HeatSolver(V, F).backend in ("ldl", "scipy-splu")
 
 
 def _check_mesh_calls(f):

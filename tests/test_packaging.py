@@ -35,9 +35,9 @@ def _pyproject():
 def test_accelerators_are_an_optional_extra():
     meta = _pyproject()["project"]
     names = [d.split(">")[0].split("=")[0].split("[")[0].strip().lower() for d in meta["dependencies"]]
-    assert "numba" not in names and "cholespy" not in names
+    assert "numba" not in names
     accel = " ".join(meta["optional-dependencies"]["accel"])
-    assert "numba" in accel and "cholespy" in accel
+    assert "numba" in accel
 
 
 def test_course_installs_the_accelerators_and_runs_every_pass(monkeypatch):

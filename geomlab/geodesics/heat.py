@@ -10,8 +10,9 @@ and the lumped mass matrix ``M``:
 3. solve the Poisson equation :math:`L_w \phi = \nabla\cdot X` and shift
    :math:`\phi` so that it vanishes at the sources.
 
-Both matrices are factorised once (sparse Cholesky, :mod:`cholespy`, falling
-back to :func:`scipy.sparse.linalg.splu`) in :class:`HeatSolver`; every
+Both matrices are factorised once in :class:`HeatSolver` (the sparse :math:`LDL^T` of
+:mod:`geomlab.sparse_ldl`, sharing one ordering and symbolic analysis; without numba
+:func:`scipy.sparse.linalg.splu`); every
 :meth:`HeatSolver.distance` call is then two triangular solves plus two
 vectorised per-face passes.
 """
@@ -72,7 +73,7 @@ class HeatSolver:
     h : float
         Mean edge length.
     backend : str
-        ``"cholespy"`` (sparse Cholesky) or ``"scipy-splu"``.
+        ``"ldl"`` (:mod:`geomlab.sparse_ldl`) or ``"scipy-splu"``.
 
     Raises
     ------
@@ -145,11 +146,17 @@ class HeatSolver:
         bnd = self._boundary_vertices
         use_n = self.boundary in ("average", "neumann") or not bnd.any()
         use_d = self.boundary in ("average", "dirichlet") and bnd.any()
-        self._heat_n = SPDSolver(A) if use_n else None
+        # M - tL_w and -L_w + eps M have one pattern: one ordering and symbolic analysis for both,
+        # and the interior block keeps that order (geomlab.sparse_ldl)
+        shared = self._poisson.analysis
+        if shared is not None and not shared.matches(A):
+            shared = None
+        self._heat_n = SPDSolver(A, analysis=shared) if use_n else None
         if use_d:
             self._interior = np.flatnonzero(~bnd)
             Aii = A[self._interior][:, self._interior]
-            self._heat_d = SPDSolver(Aii) if len(self._interior) else None
+            sub = None if shared is None or not len(self._interior) else shared.submatrix(self._interior, Aii)
+            self._heat_d = SPDSolver(Aii, analysis=sub) if len(self._interior) else None
         else:
             self._heat_d = None
         self.backend = self._poisson.backend
