@@ -15,7 +15,7 @@ same process, the two calls interleaved ``--repeat`` times; the table gives the 
 
 A row whose peer is not installed is skipped with a message (``pip install "geomlab[bench]"``;
 open3d 0.20 is a 400 MB wheel: install it into a separate venv with numpy, scipy, libigl,
-scikit-image, cholespy and run this script there with ``PYTHONPATH=<repo>``).
+scikit-image and run this script there with ``PYTHONPATH=<repo>``).
 
     python benchmarks/native_speed.py [--repeat 7] [--small] [--only marching,harmonic,lscm,normals]
 """

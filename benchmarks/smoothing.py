@@ -4,7 +4,7 @@
    7 subdivisions (327,680 faces, jittered), everything included (operators,
    solve): ``geomlab.smoothing.implicit`` with the warm-started conjugate
    gradient (the default for one step) and with the sparse Cholesky
-   (cholespy), against scipy's ``splu`` on libigl's ``cotmatrix`` /
+   (geomlab.sparse_ldl), against scipy's ``splu`` on libigl's ``cotmatrix`` /
    ``massmatrix``.  Target: ratio <= 0.5.
 2. ``SmoothingWidget`` on the course scan (~25k faces, no 3D view unless
    ``--view``): median and max Python time of a scripted sequence of slider
