@@ -20,6 +20,9 @@ returning a wrong answer):
 """
 from __future__ import annotations
 
+import os
+from concurrent.futures import ThreadPoolExecutor
+
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
@@ -28,7 +31,7 @@ from ._validate import as_choice, as_nonnegative_int, as_positive
 from .accel import numba_available
 from .sparse_ldl import NotPositiveDefinite, SymbolicLDL, ldl_factorize
 
-__all__ = ["SPDSolver"]
+__all__ = ["SPDSolver", "cholesky_analysis", "spd_solvers"]
 
 _HINT = ("typical causes are unreferenced (isolated) vertices or a disconnected system without constraints")
 
@@ -262,3 +265,39 @@ class SPDSolver:
             P = Z + beta * P
             rz = rz_new
         return X, bool(np.all(np.linalg.norm(R, axis=0) <= tol))
+
+
+def cholesky_analysis(A):
+    """The ordering and symbolic analysis that :class:`SPDSolver` would compute for ``A``, to share.
+
+    Returns a :class:`geomlab.sparse_ldl.SymbolicLDL` of ``A``'s pattern, or None without numba
+    (the SuperLU fallback orders every matrix itself).  Pass it as ``SPDSolver(B, analysis=...)``
+    for every ``B`` with the same pattern, or its ``submatrix(keep, B)`` for a principal block.
+    """
+    if not numba_available():
+        return None
+    A = sp.csr_matrix(A, dtype=np.float64)
+    if not A.has_canonical_format:
+        A = A.copy()
+        A.sum_duplicates()
+    return SymbolicLDL(A)
+
+
+def spd_solvers(matrices, *, analyses=None, threads: int | None = None) -> list:
+    """``[SPDSolver(A, analysis=a) for A, a in zip(matrices, analyses)]``, factorized side by side.
+
+    The compiled factorization releases the GIL, so on a machine with several cores the
+    heat method's two or three matrices are factorized at the same time; each solver is the
+    one that would be built alone (bit for bit).  ``threads`` defaults to
+    ``min(len(matrices), os.cpu_count())``; 1 builds them one after the other.
+    """
+    matrices = list(matrices)
+    analyses = [None] * len(matrices) if analyses is None else list(analyses)
+    if len(analyses) != len(matrices):
+        raise ValueError(f"analyses: expected one per matrix ({len(matrices)}), got {len(analyses)}")
+    workers = min(len(matrices), os.cpu_count() or 1) if threads is None else \
+        as_nonnegative_int(threads, name="threads", minimum=1)
+    if workers <= 1 or len(matrices) <= 1:
+        return [SPDSolver(A, analysis=a) for A, a in zip(matrices, analyses)]
+    with ThreadPoolExecutor(max_workers=workers) as pool:
+        return list(pool.map(lambda job: SPDSolver(job[0], analysis=job[1]), zip(matrices, analyses)))

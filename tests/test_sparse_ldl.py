@@ -12,7 +12,7 @@ from geomlab import data, meshgen
 from geomlab.accel import numba_available
 from geomlab.geodesics.heat import HeatSolver
 from geomlab.laplacian import cotan_laplacian, mass_matrix
-from geomlab.linalg import SPDSolver
+from geomlab.linalg import SPDSolver, cholesky_analysis, spd_solvers
 from geomlab.sparse_ldl import NotPositiveDefinite, SymbolicLDL, ldl_factorize, nested_dissection
 
 needs_numba = pytest.mark.skipif(not numba_available(), reason="numba not installed")
@@ -178,3 +178,18 @@ def test_heat_method_shares_one_analysis():
     position[interior] = np.arange(len(interior))
     induced = position[h._poisson.analysis.order]
     assert np.array_equal(h._heat_d.analysis.order, induced[induced >= 0])
+
+
+@needs_numba
+def test_spd_solvers_side_by_side_equal_one_after_the_other():
+    V, F = data.load("genus2")
+    mats = [heat_matrix(V, F, t) for t in (1e-4, 1e-3, 1e-2)]
+    shared = cholesky_analysis(mats[0])
+    together = spd_solvers(mats, analyses=[shared] * 3, threads=3)
+    alone = spd_solvers(mats, analyses=[shared] * 3, threads=1)
+    b = np.random.default_rng(6).standard_normal(mats[0].shape[0])
+    for s, r, A in zip(together, alone, mats):
+        assert s.analysis is shared and np.array_equal(s.solve(b), r.solve(b))
+        assert np.linalg.norm(A @ s.solve(b) - b) <= 1e-11 * np.linalg.norm(b)
+    with pytest.raises(ValueError, match="one per matrix"):
+        spd_solvers(mats, analyses=[shared])

@@ -27,7 +27,7 @@ from .._triangle_geometry import integrated_divergence as _divergence
 from .._validate import as_choice, as_positive
 from ..functions import face_gradient, vertex_divergence
 from ..intrinsic import intrinsic_delaunay
-from ..linalg import SPDSolver
+from ..linalg import cholesky_analysis, spd_solvers
 from ._support import prepare_mesh
 
 __all__ = ["HeatSolver", "heat_distance", "face_gradient", "vertex_divergence"]
@@ -137,28 +137,37 @@ class HeatSolver:
         # unreferenced vertices have empty rows: a unit diagonal decouples them (distance inf)
         self._unreferenced = np.bincount(F.ravel(), minlength=self.n) == 0
         self._pad = sp.diags(self._unreferenced.astype(float))
-        self._poisson = SPDSolver(-self._Lw + self._eps * self._M + self._pad)
-        self._set_heat_solvers()
+        P = (-self._Lw + self._eps * self._M + self._pad).tocsr()
+        # M - tL_w and -L_w + eps M have one pattern: one ordering and symbolic analysis for both,
+        # and the interior block keeps that order (geomlab.sparse_ldl)
+        self._analysis = cholesky_analysis(P)
+        self._poisson = None
+        self._set_heat_solvers(poisson=P)
 
     # heat factorisation(s) depend on t only
-    def _set_heat_solvers(self):
+    def _set_heat_solvers(self, poisson=None):
         A = (self._M - self.t * self._Lw + self._pad).tocsr()
         bnd = self._boundary_vertices
         use_n = self.boundary in ("average", "neumann") or not bnd.any()
         use_d = self.boundary in ("average", "dirichlet") and bnd.any()
-        # M - tL_w and -L_w + eps M have one pattern: one ordering and symbolic analysis for both,
-        # and the interior block keeps that order (geomlab.sparse_ldl)
-        shared = self._poisson.analysis
+        shared = self._analysis
         if shared is not None and not shared.matches(A):
             shared = None
-        self._heat_n = SPDSolver(A, analysis=shared) if use_n else None
+        jobs = {}                                        # factorized side by side (spd_solvers)
+        if poisson is not None:
+            jobs["poisson"] = (poisson, self._analysis)
+        if use_n:
+            jobs["neumann"] = (A, shared)
         if use_d:
             self._interior = np.flatnonzero(~bnd)
-            Aii = A[self._interior][:, self._interior]
-            sub = None if shared is None or not len(self._interior) else shared.submatrix(self._interior, Aii)
-            self._heat_d = SPDSolver(Aii, analysis=sub) if len(self._interior) else None
-        else:
-            self._heat_d = None
+            if len(self._interior):
+                Aii = A[self._interior][:, self._interior]
+                jobs["dirichlet"] = (Aii, None if shared is None else shared.submatrix(self._interior, Aii))
+        built = dict(zip(jobs, spd_solvers([m for m, _ in jobs.values()], analyses=[a for _, a in jobs.values()])))
+        if "poisson" in built:
+            self._poisson = built["poisson"]
+        self._heat_n = built.get("neumann")
+        self._heat_d = built.get("dirichlet")
         self.backend = self._poisson.backend
 
     def set_t(self, t) -> None:
