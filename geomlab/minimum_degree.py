@@ -319,16 +319,43 @@ def _approximate_minimum_degree(n, adj_ptr, adj_idx):
     return order
 
 
-def _pattern_graph(A):
-    """CSR adjacency (int64 ``ptr, idx``, no diagonal) of the pattern of ``A + A^T``."""
-    A = sp.csr_matrix(A)
-    n = A.shape[0]
-    rows = np.repeat(np.arange(n), np.diff(A.indptr))
-    off = A.indices != rows
-    G = sp.csr_matrix((np.ones(int(off.sum()), dtype=np.int8), (rows[off], A.indices[off])), shape=(n, n))
-    G = (G + G.T).tocsr()
-    G.sum_duplicates()
-    return G.indptr.astype(np.int64), G.indices.astype(np.int64)
+def _symmetric_adjacency(n, indptr, indices):
+    """CSR adjacency (``ptr, idx``, int64, no diagonal, no duplicates) of the pattern of ``A + A^T``.
+
+    Each off-diagonal entry (r, c) of ``A`` gives c to row r and r to row c; a marker per row
+    then drops the repeated neighbours (the symmetric twin of an entry, duplicate entries).
+    """
+    count = np.zeros(n + 1, dtype=np.int64)
+    for r in range(n):
+        for q in range(indptr[r], indptr[r + 1]):
+            c = indices[q]
+            if c != r:
+                count[r + 1] += 1
+                count[c + 1] += 1
+    for r in range(n):
+        count[r + 1] += count[r]
+    idx = np.empty(count[n], dtype=np.int64)
+    fill = count[:n].copy()
+    for r in range(n):
+        for q in range(indptr[r], indptr[r + 1]):
+            c = indices[q]
+            if c != r:
+                idx[fill[r]] = c
+                fill[r] += 1
+                idx[fill[c]] = r
+                fill[c] += 1
+    ptr = np.zeros(n + 1, dtype=np.int64)
+    mark = np.full(n, -1, dtype=np.int64)
+    k = 0
+    for r in range(n):
+        for q in range(count[r], fill[r]):
+            c = idx[q]
+            if mark[c] != r:
+                mark[c] = r
+                idx[k] = c                  # k <= q: compaction in place
+                k += 1
+        ptr[r + 1] = k
+    return ptr, idx[:k].copy()
 
 
 def minimum_degree(A, *, method: str = "auto") -> np.ndarray:
@@ -408,7 +435,10 @@ def minimum_degree(A, *, method: str = "auto") -> np.ndarray:
     if shape is None or len(shape) != 2 or shape[0] != shape[1]:
         raise ValueError(f"A: expected a square (n, n) matrix, got shape {shape}")
     n = int(shape[0])
-    ptr, idx = _pattern_graph(A)
+    A = sp.csr_matrix(A)
+    indptr, indices = A.indptr.astype(np.int64), A.indices.astype(np.int64)
     python = method == "python" or (method == "auto" and not numba_available())
+    graph = _symmetric_adjacency if python else compiled(_symmetric_adjacency)
     kernel = _approximate_minimum_degree if python else compiled(_approximate_minimum_degree)
+    ptr, idx = graph(n, indptr, indices)
     return kernel(n, ptr, idx)
