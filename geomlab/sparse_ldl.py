@@ -1,13 +1,15 @@
 r"""Sparse :math:`LDL^T` factorization of a symmetric positive definite matrix, compiled by numba.
 
-The direct solver behind :class:`geomlab.linalg.SPDSolver` on meshes of up to some ten thousand
-vertices, where it is 2-5x faster than a supernodal library called once per matrix, and the one
-that lets the heat method (§15.4.4) factorize its two or three matrices from **one** ordering and
-**one** symbolic analysis.  Three steps, each a plain-Python function over arrays (readable, and
-run interpreted by the tests) that :func:`geomlab.accel.compiled` compiles:
+The direct solver behind :class:`geomlab.linalg.SPDSolver` (implicit smoothing, fairing,
+deformation, parametrization, the heat method), and the one that lets the heat method (§15.4.4)
+factorize its two or three matrices from **one** ordering and **one** symbolic analysis.  Three
+steps, each a plain-Python function over arrays (readable, and run interpreted by the tests) that
+:func:`geomlab.accel.compiled` compiles:
 
-1. **Ordering** (:func:`nested_dissection`): a permutation :math:`P` that keeps the factor of
-   :math:`PAP^T` sparse.  Automatic nested dissection by level structures (George & Liu 1981,
+1. **Ordering**: a permutation :math:`P` that keeps the factor of :math:`PAP^T` sparse.
+   Approximate minimum degree (:func:`geomlab.minimum_degree.minimum_degree`) always, and, when
+   the factorization is heavy, also :func:`nested_dissection`; the one with fewer flops is kept.
+   Automatic nested dissection by level structures (George & Liu 1981,
    §8.2): a breadth-first search from a pseudo-peripheral vertex, its middle level (only the
    vertices that touch the next level) is a separator that is numbered last, and the two sides
    are ordered the same way, recursively.  On a surface mesh a level is a closed curve of about
@@ -40,8 +42,14 @@ import numpy as np
 import scipy.sparse as sp
 
 from .accel import compiled, numba_available
+from .minimum_degree import minimum_degree
 
 __all__ = ["nested_dissection", "SymbolicLDL", "LDLFactor", "ldl_factorize"]
+
+#: nested dissection is tried as well when minimum degree leaves more multiply-adds per row than this
+#: (measured: it pays on regular meshes from about 10k vertices, e.g. icosphere(5) 3.3e7 -> 1.7e7
+#: flops for a 12 ms search; irregular scans and LSCM's two coupled copies favour minimum degree)
+TRY_DISSECTION_FLOPS_PER_ROW = 2500
 
 #: sets of at most this many vertices are not split further (their order is the given one)
 LEAF_SIZE = 8
@@ -241,7 +249,56 @@ def nested_dissection(A, *, leaf_size: int = LEAF_SIZE, balance: float = BALANCE
     n = A.shape[0]
     ptr, idx = _adjacency(A)
     kernel = _nested_dissection if _use_python(method) else compiled(_nested_dissection)
-    return kernel(n, ptr, idx, int(leaf_size), float(balance))
+    group, qptr, qidx = _compress(n, ptr, idx)
+    if qptr is None:
+        return kernel(n, ptr, idx, int(leaf_size), float(balance))
+    # order the quotient graph, then each group's rows one after the other
+    quotient_order = kernel(len(qptr) - 1, qptr, qidx, int(leaf_size), float(balance))
+    rank = np.empty(len(quotient_order), dtype=np.int64)
+    rank[quotient_order] = np.arange(len(quotient_order))
+    return np.argsort(rank[group], kind="stable").astype(np.int64)
+
+
+def _compress(n, ptr, idx):
+    """Groups of rows with the same closed neighbourhood (e.g. the u and v unknowns of one vertex in LSCM).
+
+    Such rows are indistinguishable for elimination: ordering the quotient graph (one node per
+    group) and numbering each group's rows together loses nothing and halves the work when
+    every group has two rows.  Rows are grouped by two random 64-bit hashes of their closed
+    neighbourhood and its size; a collision could only merge two rows in the order, never
+    change a result (any order gives the same factorization up to rounding).  Returns
+    ``group`` (n,) and the quotient adjacency, or ``(group, None, None)`` when no two rows match.
+    """
+    rng = np.random.default_rng(20261217)
+    deg = np.diff(ptr)
+    rows = np.repeat(np.arange(n, dtype=np.int64), deg)
+    keys = [deg]
+    for _ in range(2):
+        w = rng.integers(1, 2 ** 62, size=n, dtype=np.int64)
+        sums = np.zeros(n, dtype=np.int64)                        # int64 sums wrap around: still a hash
+        nonempty = deg > 0
+        if idx.size:
+            sums[nonempty] = np.add.reduceat(w[idx], ptr[:-1][nonempty])
+        keys.append(w + sums)                                     # + the row itself: closed neighbourhood
+    order = np.lexsort(keys[::-1])
+    same = np.ones(n, dtype=bool)
+    if n:
+        same[0] = False
+        for key in keys:
+            same[1:] &= key[order][1:] == key[order][:-1]
+    if not same.any():
+        return None, None, None
+    group = np.empty(n, dtype=np.int64)
+    group[order] = np.cumsum(~same) - 1
+    g = int(group.max()) + 1
+    a, b = group[rows], group[idx]
+    keep = a != b
+    key = np.sort(a[keep] * g + b[keep])
+    if key.size:
+        key = key[np.concatenate(([True], key[1:] != key[:-1]))]
+    qptr = np.zeros(g + 1, dtype=np.int64)
+    np.cumsum(np.bincount(key // g, minlength=g), out=qptr[1:])
+    return group, qptr, (key % g).astype(np.int64)
 
 
 def _use_python(method):
@@ -317,13 +374,16 @@ class SymbolicLDL:
     ----------
     A : (n, n) sparse matrix with a symmetric pattern (canonical CSR is kept as is).
     order : (n,) array of int, keyword-only
-        An elimination order to use instead of :func:`nested_dissection`.
+        An elimination order to use.  By default: :func:`geomlab.minimum_degree.minimum_degree`,
+        and :func:`nested_dissection` as well when the factorization is heavy
+        (``flops > TRY_DISSECTION_FLOPS_PER_ROW * n``); the one with fewer flops is kept.
     method : {"auto", "compiled", "python"}, keyword-only
 
     Attributes
     ----------
     n : int
     order : (n,) int64, ``order[k]`` is the row eliminated k-th.
+    ordering : {"minimum degree", "nested dissection", "given"}
     nnz_L : int, entries of the strictly lower factor ``L``.
     flops : float, multiply-adds of the numeric factorization, ``sum_j c_j (c_j + 3) / 2``.
 
@@ -342,13 +402,32 @@ class SymbolicLDL:
     def __init__(self, A, *, order=None, method: str = "auto"):
         A = _canonical_csr(A)
         n = A.shape[0]
-        python = _use_python(method)
+        self.n = n
+        self.method = method
+        self._indptr, self._indices = A.indptr, A.indices
         if order is None:
-            order = nested_dissection(A, method=method)
+            # approximate minimum degree first; nested dissection too when the factorization is
+            # heavy enough (flops per row) for its better separators to pay for the search
+            self.ordering = "minimum degree"
+            self._analyse(A, minimum_degree(A, method=method))
+            if self.flops > TRY_DISSECTION_FLOPS_PER_ROW * max(n, 1):
+                best = (self.flops, self.order, self._Bp, self._Bi, self._source, self._parent, self._Lp)
+                self._analyse(A, nested_dissection(A, method=method))
+                if self.flops < best[0]:
+                    self.ordering = "nested dissection"
+                else:
+                    self.flops, self.order, self._Bp, self._Bi, self._source, self._parent, self._Lp = best
         else:
             order = np.asarray(order, dtype=np.int64)
             if order.shape != (n,) or not np.array_equal(np.sort(order), np.arange(n)):
                 raise ValueError(f"order: expected a permutation of 0..{n - 1}, got an array of shape {order.shape}")
+            self.ordering = "given"
+            self._analyse(A, order)
+        self.nnz_L = int(self._Lp[-1])
+
+    def _analyse(self, A, order):
+        n = self.n
+        python = _use_python(self.method)
         inverse = np.empty(n, dtype=np.int64)
         inverse[order] = np.arange(n)
         k_perm = _permuted_lower if python else compiled(_permuted_lower)
@@ -356,12 +435,8 @@ class SymbolicLDL:
         indptr, indices = A.indptr.astype(np.int64), A.indices.astype(np.int64)
         self._Bp, self._Bi, self._source = k_perm(n, indptr, indices, inverse)
         self._parent, self._Lp = k_tree(n, self._Bp, self._Bi)
-        self._indptr, self._indices = A.indptr, A.indices
-        self.n = n
         self.order = order
-        self.method = method
         counts = np.diff(self._Lp)
-        self.nnz_L = int(self._Lp[-1])
         self.flops = float(np.sum(counts * (counts + 3.0) / 2.0))
 
     def matches(self, A) -> bool:
