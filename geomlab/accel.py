@@ -6,7 +6,7 @@ runs through its pure-Python / scipy path.  The modules with a compiled kernel a
 """
 from __future__ import annotations
 
-__all__ = ["numba_available", "compiled"]
+__all__ = ["numba_available", "compiled", "runs_interpreted"]
 
 _COMPILED: dict = {}
 
@@ -38,3 +38,20 @@ def compiled(func):
         import numba
         _COMPILED[func] = numba.njit(cache=True, nogil=True)(func)
     return _COMPILED[func]
+
+
+def runs_interpreted(method: str) -> bool:
+    """Whether a kernel option ``method`` in {"auto", "compiled", "python"} runs the plain-Python kernel.
+
+    ``"auto"`` compiles when numba is installed; ``"compiled"`` without numba is a ValueError.
+
+    Examples
+    --------
+    >>> runs_interpreted("python")
+    True
+    """
+    if method not in ("auto", "compiled", "python"):
+        raise ValueError(f"method: expected 'auto', 'compiled' or 'python', got {method!r}")
+    if method == "compiled" and not numba_available():
+        raise ValueError("method='compiled' needs numba (pip install \"geomlab[accel]\")")
+    return method == "python" or (method == "auto" and not numba_available())

@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse as sp
 
-from .accel import compiled, numba_available
+from .accel import compiled, runs_interpreted
 
 __all__ = ["minimum_degree"]
 
@@ -358,6 +358,20 @@ def _symmetric_adjacency(n, indptr, indices):
     return ptr, idx[:k].copy()
 
 
+def symmetric_adjacency(A, *, method: str = "auto"):
+    """The graph of the pattern of ``A + A^T`` without the diagonal, as CSR arrays ``(ptr, idx)`` (int64).
+
+    Raises ValueError if ``A`` is not square (or for a bad ``method``).
+    """
+    python = runs_interpreted(method)
+    shape = getattr(A, "shape", None)
+    if shape is None or len(shape) != 2 or shape[0] != shape[1]:
+        raise ValueError(f"A: expected a square (n, n) matrix, got shape {shape}")
+    A = sp.csr_matrix(A)
+    graph = _symmetric_adjacency if python else compiled(_symmetric_adjacency)
+    return graph(int(shape[0]), A.indptr.astype(np.int64), A.indices.astype(np.int64))
+
+
 def minimum_degree(A, *, method: str = "auto") -> np.ndarray:
     r"""Approximate minimum degree elimination order of the symmetric pattern of ``A``.
 
@@ -427,18 +441,8 @@ def minimum_degree(A, *, method: str = "auto") -> np.ndarray:
     >>> sorted(order.tolist()) == list(range(6)), 0 in order[-2:].tolist()   # the centre ~last
     (True, True)
     """
-    if method not in ("auto", "compiled", "python"):
-        raise ValueError(f"method: expected 'auto', 'compiled' or 'python', got {method!r}")
-    if method == "compiled" and not numba_available():
-        raise ValueError("method='compiled' needs numba (pip install \"geomlab[accel]\")")
-    shape = getattr(A, "shape", None)
-    if shape is None or len(shape) != 2 or shape[0] != shape[1]:
-        raise ValueError(f"A: expected a square (n, n) matrix, got shape {shape}")
-    n = int(shape[0])
-    A = sp.csr_matrix(A)
-    indptr, indices = A.indptr.astype(np.int64), A.indices.astype(np.int64)
-    python = method == "python" or (method == "auto" and not numba_available())
-    graph = _symmetric_adjacency if python else compiled(_symmetric_adjacency)
+    python = runs_interpreted(method)
+    ptr, idx = symmetric_adjacency(A, method=method)
     kernel = _approximate_minimum_degree if python else compiled(_approximate_minimum_degree)
-    ptr, idx = graph(n, indptr, indices)
+    n = len(ptr) - 1
     return kernel(n, ptr, idx)

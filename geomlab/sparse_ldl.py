@@ -41,8 +41,8 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse as sp
 
-from .accel import compiled, numba_available
-from .minimum_degree import minimum_degree
+from .accel import compiled, runs_interpreted
+from .minimum_degree import minimum_degree, symmetric_adjacency
 
 __all__ = ["nested_dissection", "SymbolicLDL", "LDLFactor", "ldl_factorize"]
 
@@ -212,17 +212,6 @@ def _nested_dissection(n, adj_ptr, adj_idx, leaf, balance):
     return order
 
 
-def _adjacency(A):
-    """CSR adjacency (no diagonal) of the pattern of the square sparse matrix ``A``."""
-    A = sp.csr_matrix(A)
-    n = A.shape[0]
-    rows = np.repeat(np.arange(n), np.diff(A.indptr))
-    off = A.indices != rows
-    G = sp.csr_matrix((np.ones(int(off.sum()), dtype=np.int8), (rows[off], A.indices[off])), shape=(n, n))
-    G = (G + G.T).tocsr()                                        # the pattern of A + A^T
-    return G.indptr.astype(np.int64), G.indices.astype(np.int64)
-
-
 def nested_dissection(A, *, leaf_size: int = LEAF_SIZE, balance: float = BALANCE, method: str = "auto") -> np.ndarray:
     """Fill-reducing elimination order of the symmetric pattern of ``A``.
 
@@ -247,66 +236,9 @@ def nested_dissection(A, *, leaf_size: int = LEAF_SIZE, balance: float = BALANCE
     (True, 3)
     """
     n = A.shape[0]
-    ptr, idx = _adjacency(A)
-    kernel = _nested_dissection if _use_python(method) else compiled(_nested_dissection)
-    group, qptr, qidx = _compress(n, ptr, idx)
-    if qptr is None:
-        return kernel(n, ptr, idx, int(leaf_size), float(balance))
-    # order the quotient graph, then each group's rows one after the other
-    quotient_order = kernel(len(qptr) - 1, qptr, qidx, int(leaf_size), float(balance))
-    rank = np.empty(len(quotient_order), dtype=np.int64)
-    rank[quotient_order] = np.arange(len(quotient_order))
-    return np.argsort(rank[group], kind="stable").astype(np.int64)
-
-
-def _compress(n, ptr, idx):
-    """Groups of rows with the same closed neighbourhood (e.g. the u and v unknowns of one vertex in LSCM).
-
-    Such rows are indistinguishable for elimination: ordering the quotient graph (one node per
-    group) and numbering each group's rows together loses nothing and halves the work when
-    every group has two rows.  Rows are grouped by two random 64-bit hashes of their closed
-    neighbourhood and its size; a collision could only merge two rows in the order, never
-    change a result (any order gives the same factorization up to rounding).  Returns
-    ``group`` (n,) and the quotient adjacency, or ``(group, None, None)`` when no two rows match.
-    """
-    rng = np.random.default_rng(20261217)
-    deg = np.diff(ptr)
-    rows = np.repeat(np.arange(n, dtype=np.int64), deg)
-    keys = [deg]
-    for _ in range(2):
-        w = rng.integers(1, 2 ** 62, size=n, dtype=np.int64)
-        sums = np.zeros(n, dtype=np.int64)                        # int64 sums wrap around: still a hash
-        nonempty = deg > 0
-        if idx.size:
-            sums[nonempty] = np.add.reduceat(w[idx], ptr[:-1][nonempty])
-        keys.append(w + sums)                                     # + the row itself: closed neighbourhood
-    order = np.lexsort(keys[::-1])
-    same = np.ones(n, dtype=bool)
-    if n:
-        same[0] = False
-        for key in keys:
-            same[1:] &= key[order][1:] == key[order][:-1]
-    if not same.any():
-        return None, None, None
-    group = np.empty(n, dtype=np.int64)
-    group[order] = np.cumsum(~same) - 1
-    g = int(group.max()) + 1
-    a, b = group[rows], group[idx]
-    keep = a != b
-    key = np.sort(a[keep] * g + b[keep])
-    if key.size:
-        key = key[np.concatenate(([True], key[1:] != key[:-1]))]
-    qptr = np.zeros(g + 1, dtype=np.int64)
-    np.cumsum(np.bincount(key // g, minlength=g), out=qptr[1:])
-    return group, qptr, (key % g).astype(np.int64)
-
-
-def _use_python(method):
-    if method not in ("auto", "compiled", "python"):
-        raise ValueError(f"method: expected 'auto', 'compiled' or 'python', got {method!r}")
-    if method == "compiled" and not numba_available():
-        raise ValueError("method='compiled' needs numba (pip install \"geomlab[accel]\")")
-    return method == "python" or (method == "auto" and not numba_available())
+    ptr, idx = symmetric_adjacency(A, method=method)
+    kernel = _nested_dissection if runs_interpreted(method) else compiled(_nested_dissection)
+    return kernel(n, ptr, idx, int(leaf_size), float(balance))
 
 
 # --------------------------------------------------------------------------------------------
@@ -427,7 +359,7 @@ class SymbolicLDL:
 
     def _analyse(self, A, order):
         n = self.n
-        python = _use_python(self.method)
+        python = runs_interpreted(self.method)
         inverse = np.empty(n, dtype=np.int64)
         inverse[order] = np.arange(n)
         k_perm = _permuted_lower if python else compiled(_permuted_lower)
@@ -562,7 +494,7 @@ class LDLFactor:
         """``A^{-1} B`` for ``B`` of shape (n,) or (n, k) (float, finite: the caller checks)."""
         B = np.asarray(B, dtype=np.float64)
         S = self.analysis
-        kernel = _ldl_solve if _use_python(S.method) else compiled(_ldl_solve)
+        kernel = _ldl_solve if runs_interpreted(S.method) else compiled(_ldl_solve)
         X = kernel(S.n, S._Lp, self._Li, self._Lx, self.D, S.order, np.ascontiguousarray(B.reshape(S.n, -1)))
         return X.reshape(B.shape)
 
@@ -594,7 +526,7 @@ def ldl_factorize(A, analysis: SymbolicLDL | None = None, *, method: str = "auto
     Li = np.empty(S.nnz_L, dtype=np.int64)
     Lx = np.empty(S.nnz_L)
     D = np.empty(n)
-    kernel = _ldl_numeric if _use_python(S.method) else compiled(_ldl_numeric)
+    kernel = _ldl_numeric if runs_interpreted(S.method) else compiled(_ldl_numeric)
     # a singular positive semidefinite matrix leaves a last pivot of rounding size, about
     # (number of operations) * eps * a_kk: pivots up to n * eps relative to a_kk are refused
     k = kernel(n, S._Bp, S._Bi, Bx, S._Lp, S._parent, Li, Lx, D, max(n, 10) * np.finfo(float).eps)
