@@ -160,3 +160,22 @@ def test_one_shot_calls_check_the_mesh_once():
     # the public entry still refuses bad input
     with pytest.raises(ValueError, match="out of range"):
         heat_distance(V, np.vstack([F, [[0, 1, len(V)]]]), 0)
+
+
+def test_fused_gradient_divergence_kernel_matches_the_numpy_steps():
+    # the compiled one-pass kernel of HeatSolver.distance against the vectorised steps it fuses
+    from geomlab import data
+    from geomlab._triangle_geometry import integrated_divergence
+    from geomlab.geodesics.heat import _unit_gradient_divergence
+    V, F = data.load("scan")
+    h = HeatSolver(V, F)
+    u = h.heat(0)
+    u = u / np.abs(u).max()
+    u[:50] = u[50]                                    # some faces with a zero gradient
+    g = np.einsum("fi,fic->fc", u[h._Fg], h._G)
+    nrm = np.linalg.norm(g, axis=1)
+    X = -np.divide(g, nrm[:, None], out=np.zeros_like(g), where=nrm[:, None] > 0)
+    ref = integrated_divergence(h._G, h._A, h._Fg, X, h.n)
+    got = _unit_gradient_divergence(u, h._Fg, h._G, h._A, h.n)       # interpreted
+    # same sums in another order: rounding of a few terms of size |A_f G X| ~ max|ref|
+    assert np.abs(got - ref).max() <= 1e-13 * np.abs(ref).max()

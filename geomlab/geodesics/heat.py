@@ -25,6 +25,7 @@ from .._triangle_geometry import face_geometry, symmetric_from_faces, vertex_mas
 from .._triangle_geometry import hat_gradients_and_areas as _hat_gradients
 from .._triangle_geometry import integrated_divergence as _divergence
 from .._validate import as_choice, as_positive
+from ..accel import compiled, numba_available
 from ..functions import face_gradient, vertex_divergence
 from ..intrinsic import intrinsic_delaunay
 from ..linalg import cholesky_analysis, spd_solvers
@@ -212,10 +213,13 @@ class HeatSolver:
         faces, bary, _ = self._topo.sources(sources, self.V, self.F)
         u = self._heat(faces, bary)
         u = u / max(float(np.abs(u).max()), 1e-300)     # only grad u / |grad u| is used: |u| ~ 1/h^2 must not overflow
-        g = np.einsum("fi,fic->fc", u[self._Fg], self._G)
-        nrm = np.linalg.norm(g, axis=1)
-        X = -np.divide(g, nrm[:, None], out=np.zeros_like(g), where=nrm[:, None] > 0)
-        div = _divergence(self._G, self._A, self._Fg, X, self.n)
+        if numba_available():                           # steps 2 and 3's right-hand side in one pass
+            div = compiled(_unit_gradient_divergence)(u, self._Fg, self._G, self._A, self.n)
+        else:
+            g = np.einsum("fi,fic->fc", u[self._Fg], self._G)
+            nrm = np.linalg.norm(g, axis=1)
+            X = -np.divide(g, nrm[:, None], out=np.zeros_like(g), where=nrm[:, None] > 0)
+            div = _divergence(self._G, self._A, self._Fg, X, self.n)
         phi = self._shift(self._poisson.solve(-div), faces, bary)
         phi[self._unreferenced] = np.inf
         return phi
@@ -234,6 +238,31 @@ class HeatSolver:
             mask = self._labels == c
             out[mask] = phi[mask] - at_src[lab_src == c].min()
         return out
+
+
+def _unit_gradient_divergence(u, F, G, A, n):
+    r"""Integrated divergence (n,) of :math:`X = -\nabla u / |\nabla u|` (steps 2-3), one loop over faces.
+
+    The arithmetic of the numpy path of :meth:`HeatSolver.distance` (``face gradient``,
+    normalisation, :func:`geomlab._triangle_geometry.integrated_divergence`) fused into one
+    pass, for numba; zero gradients give zero vectors.
+    """
+    div = np.zeros(n)
+    for f in range(F.shape[0]):
+        gx = 0.0
+        gy = 0.0
+        gz = 0.0
+        for i in range(3):
+            ui = u[F[f, i]]
+            gx += ui * G[f, i, 0]
+            gy += ui * G[f, i, 1]
+            gz += ui * G[f, i, 2]
+        norm = np.sqrt(gx * gx + gy * gy + gz * gz)
+        if norm > 0.0:
+            xx, xy, xz = -gx / norm, -gy / norm, -gz / norm
+            for i in range(3):
+                div[F[f, i]] -= A[f] * (G[f, i, 0] * xx + G[f, i, 1] * xy + G[f, i, 2] * xz)
+    return div
 
 
 def heat_distance(V, F, sources, *, t=None, boundary: str = "average",
