@@ -46,10 +46,12 @@ from .minimum_degree import minimum_degree, symmetric_adjacency
 
 __all__ = ["nested_dissection", "SymbolicLDL", "LDLFactor", "ldl_factorize"]
 
-#: nested dissection is tried as well when minimum degree leaves more multiply-adds per row than this
-#: (measured: it pays on regular meshes from about 10k vertices, e.g. icosphere(5) 3.3e7 -> 1.7e7
-#: flops for a 12 ms search; irregular scans and LSCM's two coupled copies favour minimum degree)
-TRY_DISSECTION_FLOPS_PER_ROW = 2500
+#: nested dissection is tried as well when minimum degree leaves more multiply-adds per row than this.
+#: Its search costs about 2.4 us per row and can save up to half of the numeric factorization
+#: (about 0.7 GFlop/s here), so it pays from some 3400 flops per row: icosphere(6) (8100 per row,
+#: 3.3e8 -> 1.4e8 flops); not on irregular scans (~1000) or LSCM's two coupled copies of a
+#: mesh (bunny 3500 per row, where minimum degree is also the better order: 2.4e8 against 3.9e8)
+TRY_DISSECTION_FLOPS_PER_ROW = 4000
 
 #: sets of at most this many vertices are not split further (their order is the given one)
 LEAF_SIZE = 8
