@@ -104,6 +104,21 @@ def real_meshes(quick):
     return out
 
 
+def _component_of(V, F, s):
+    """The submesh (V, F, new index of s) of the vertex-connected component of vertex ``s``."""
+    import scipy.sparse as sp
+    from scipy.sparse.csgraph import connected_components
+    n = len(V)
+    E = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
+    _, label = connected_components(sp.coo_matrix((np.ones(len(E)), (E[:, 0], E[:, 1])), shape=(n, n)),
+                                    directed=False)
+    keep = label == label[s]
+    remap = np.full(n, -1)
+    remap[keep] = np.arange(int(keep.sum()))
+    Fk = remap[F[keep[F[:, 0]]]]
+    return V[keep], Fk, int(remap[s])
+
+
 def _label(name, F):
     return f"{name} ({len(F)} faces)"
 
@@ -138,9 +153,13 @@ def bench_exact(rows, a):
         rep = 1 if len(F) > 50000 else a.exact_repeat
         try:
             theirs(V, F, s) if len(F) < 50000 else None
-        except Exception as exc:                                # pygeodesic on several components
-            print(f"skip exact geodesics on {name}: pygeodesic fails ({type(exc).__name__}: {exc})")
-            continue
+        except Exception as exc:
+            # pygeodesic on several components: unreached vertices get an uninitialised source
+            # index (an OverflowError some runs, not others); both then run on the source's component
+            print(f"exact geodesics on {name}: pygeodesic fails ({type(exc).__name__}: {exc}); "
+                  "both run on the component of the source")
+            V, F, s = _component_of(V, F, s)
+            name = f"{name}, the source's component"
         r = interleaved({"geomlab": lambda: ours(V, F, s), "peer": lambda: theirs(V, F, s)}, rep)
         d, ref = r["geomlab"][2], r["peer"][2]
         ok = np.isfinite(d) & (ref < 1e100)                     # pygeodesic: huge values where unreached

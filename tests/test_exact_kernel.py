@@ -167,3 +167,23 @@ def test_widgets_use_the_compiled_propagation():
     assert vg.canvas.distance_method == "exact"
     vg.handle_pick(MeshPoint(10, (0.3, 0.3, 0.4)))
     assert vg.curves and not vg.refusal
+
+
+def test_compiled_edge_records_match_the_numpy_ones():
+    # the propagation records of ExactGeodesics: one compiled loop (used with numba) against the
+    # vectorised numpy version (used without): same integers, coordinates to rounding of |V| ~ 1
+    import numpy as np
+    from geomlab import data
+    from geomlab.accel import compiled, numba_available
+    from geomlab.geodesics import exact as ex
+    if not numba_available():
+        import pytest
+        pytest.skip("numba not installed")
+    for name in ("scan", "hemisphere", "disk", "mobius"):
+        V, F = data.load(name)
+        g = ex.ExactGeodesics(V, F)
+        t = g._topo
+        args = (g.V, g.F, t.edges, t.edge_faces, t.face_edges, g._L_arr, g._dir)
+        (q1, f1, i1), (q2, f2, i2) = ex._edge_records_numpy(*args), compiled(ex._edge_records)(*args)
+        assert np.array_equal(i1, i2), name
+        assert np.abs(q1 - q2).max() <= 1e-15 and np.abs(f1 - f2).max() <= 1e-15, name

@@ -194,7 +194,96 @@ class _WindowArrays:
 
 
 # bound at module level so that a test can monkeypatch this module's view of it
+from ..accel import compiled  # noqa: E402
 from ..accel import numba_available as _numba_available  # noqa: E402
+
+
+def _edge_records_numpy(V, F, E, EF, FE, L, D):
+    """The propagation records of :class:`ExactGeodesics` (see ``__init__``), vectorised by numpy."""
+    ne = E.shape[0]
+    A = V[E[:, 0]]
+    rec_q = np.zeros((ne, 2, 2))
+    rec_f = np.zeros((ne, 2, 2, 5))
+    rec_i = np.full((ne, 2, 2, 2), -1, dtype=np.int64)
+    for k in (0, 1):
+        es = np.flatnonzero(EF[:, k] >= 0)
+        f = EF[es, k]
+        Ff = F[f]
+        q = Ff[np.arange(len(es)), np.argmax((Ff != E[es, 0:1]) & (Ff != E[es, 1:2]), axis=1)]
+        rel = V[q] - A[es]
+        qx = np.einsum("ij,ij->i", rel, D[es])
+        qy = np.linalg.norm(rel - qx[:, None] * D[es], axis=1)
+        corner_a = np.argmax(Ff == E[es, 0:1], axis=1)
+        corner_b = np.argmax(Ff == E[es, 1:2], axis=1)
+        rec_q[es, k, 0], rec_q[es, k, 1] = qx, qy
+        # edge (a, q) is opposite corner b, with a at (0, 0); edge (b, q) opposite corner a, b at (L, 0)
+        for j, (et, u, ux) in enumerate(((FE[f, corner_b], E[es, 0], 0.0), (FE[f, corner_a], E[es, 1], L[es]))):
+            first = E[et, 0] == u                  # the target edge starts at the end point a (or b)
+            p0x, p0y = np.where(first, ux, qx), np.where(first, 0.0, qy)
+            p1x, p1y = np.where(first, qx, ux), np.where(first, qy, 0.0)
+            rec_f[es, k, j] = np.stack([p0x, p0y, p1x - p0x, p1y - p0y, L[et]], axis=1)
+            nxt = (EF[et, 0] == f).astype(np.int64)  # across et, away from face f
+            nxt[EF[et, nxt] < 0] = -1
+            rec_i[es, k, j, 0], rec_i[es, k, j, 1] = et, nxt
+    return rec_q, rec_f, rec_i
+
+
+def _edge_records(V, F, E, EF, FE, L, D):
+    """The same records, one loop over the (edge, side) pairs (compiled by numba).
+
+    For side k of edge e = (a, b) with face f: q is the corner of f opposite e, written in the
+    edge's frame (a at the origin, D[e] the x axis); the target edges (a, q) and (b, q) get their
+    first end point p0, the direction p1 - p0, the length, and the side across them away from f.
+    """
+    ne = E.shape[0]
+    rec_q = np.zeros((ne, 2, 2))
+    rec_f = np.zeros((ne, 2, 2, 5))
+    rec_i = np.full((ne, 2, 2, 2), -1, dtype=np.int64)
+    for e in range(ne):
+        a, b = E[e, 0], E[e, 1]
+        for k in range(2):
+            f = EF[e, k]
+            if f < 0:
+                continue
+            corner_a, corner_b, corner_q = -1, -1, -1
+            for c in range(3):
+                v = F[f, c]
+                if v == a and corner_a < 0:
+                    corner_a = c
+                elif v == b and corner_b < 0:
+                    corner_b = c
+                elif v != a and v != b and corner_q < 0:
+                    corner_q = c
+            q = F[f, corner_q]
+            rx = V[q, 0] - V[a, 0]
+            ry = V[q, 1] - V[a, 1]
+            rz = V[q, 2] - V[a, 2]
+            qx = rx * D[e, 0] + ry * D[e, 1] + rz * D[e, 2]
+            px, py, pz = rx - qx * D[e, 0], ry - qx * D[e, 1], rz - qx * D[e, 2]
+            qy = np.sqrt(px * px + py * py + pz * pz)
+            rec_q[e, k, 0] = qx
+            rec_q[e, k, 1] = qy
+            for j in range(2):
+                # edge (a, q) is opposite corner b, with a at (0, 0); edge (b, q) opposite corner a, b at (L, 0)
+                if j == 0:
+                    et, u, ux = FE[f, corner_b], a, 0.0
+                else:
+                    et, u, ux = FE[f, corner_a], b, L[e]
+                if E[et, 0] == u:                       # the target edge starts at the end point a (or b)
+                    p0x, p0y, p1x, p1y = ux, 0.0, qx, qy
+                else:
+                    p0x, p0y, p1x, p1y = qx, qy, ux, 0.0
+                rec_f[e, k, j, 0] = p0x
+                rec_f[e, k, j, 1] = p0y
+                rec_f[e, k, j, 2] = p1x - p0x
+                rec_f[e, k, j, 3] = p1y - p0y
+                rec_f[e, k, j, 4] = L[et]
+                nxt = 1 if EF[et, 0] == f else 0         # across et, away from face f
+                if EF[et, nxt] < 0:
+                    nxt = -1
+                rec_i[e, k, j, 0] = et
+                rec_i[e, k, j, 1] = nxt
+    return rec_q, rec_f, rec_i
 
 
 def _pick_method(method):
@@ -341,7 +430,8 @@ class ExactGeodesics:
             V, F, parent = make_manifold(V, F)            # windows need a manifold: run on the repair
             parent = np.asarray(parent, dtype=np.int64)
             repaired = True
-        V, F, topo = prepare_mesh(V, F, vertex_manifold=True)
+        # manifold now (checked, or made so by the repair): the topology without checking it again
+        V, F, topo = prepare_mesh(V, F)
         self.V, self.F, self._topo = V, F, topo
         self.vertex_parent, self.repaired, self._n_in = parent, repaired, n_in
         order = np.argsort(parent, kind="stable")
@@ -373,29 +463,10 @@ class ExactGeodesics:
         # edge's frame, and for the two target edges (a, q) and (b, q) of the face the first end
         # point p0, the direction p1 - p0 in the same frame, the length, and the side of the
         # target edge the child windows propagate into (-1 on the boundary)
-        rec_q = np.zeros((ne, 2, 2))
-        rec_f = np.zeros((ne, 2, 2, 5))
-        rec_i = np.full((ne, 2, 2, 2), -1, dtype=np.int64)
-        for k in (0, 1):
-            es = np.flatnonzero(EF[:, k] >= 0)
-            f = EF[es, k]
-            Ff = F[f]
-            q = Ff[np.arange(len(es)), np.argmax((Ff != E[es, 0:1]) & (Ff != E[es, 1:2]), axis=1)]
-            rel = V[q] - A[es]
-            qx = np.einsum("ij,ij->i", rel, D[es])
-            qy = np.linalg.norm(rel - qx[:, None] * D[es], axis=1)
-            corner_a = np.argmax(Ff == E[es, 0:1], axis=1)
-            corner_b = np.argmax(Ff == E[es, 1:2], axis=1)
-            rec_q[es, k, 0], rec_q[es, k, 1] = qx, qy
-            # edge (a, q) is opposite corner b, with a at (0, 0); edge (b, q) opposite corner a, b at (L, 0)
-            for j, (et, u, ux) in enumerate(((FE[f, corner_b], E[es, 0], 0.0), (FE[f, corner_a], E[es, 1], L[es]))):
-                first = E[et, 0] == u                  # the target edge starts at the end point a (or b)
-                p0x, p0y = np.where(first, ux, qx), np.where(first, 0.0, qy)
-                p1x, p1y = np.where(first, qx, ux), np.where(first, qy, 0.0)
-                rec_f[es, k, j] = np.stack([p0x, p0y, p1x - p0x, p1y - p0y, L[et]], axis=1)
-                nxt = (EF[et, 0] == f).astype(np.int64)  # across et, away from face f
-                nxt[EF[et, nxt] < 0] = -1
-                rec_i[es, k, j, 0], rec_i[es, k, j, 1] = et, nxt
+        if _numba_available():
+            rec_q, rec_f, rec_i = compiled(_edge_records)(V, F, E, EF, FE, L, D)
+        else:
+            rec_q, rec_f, rec_i = _edge_records_numpy(V, F, E, EF, FE, L, D)
         self._rec_q, self._rec_f, self._rec_i = rec_q, rec_f, rec_i
         # faces around each vertex (CSR) for pseudo-source emission and back-tracing
         self._vf_ptr, self._vf_face_arr, self._vf_corner_arr = topo.corner_ptr, topo.corner_face, topo.corner_index
