@@ -299,5 +299,19 @@ def spd_solvers(matrices, *, analyses=None, threads: int | None = None) -> list:
         as_nonnegative_int(threads, name="threads", minimum=1)
     if workers <= 1 or len(matrices) <= 1:
         return [SPDSolver(A, analysis=a) for A, a in zip(matrices, analyses)]
-    with ThreadPoolExecutor(max_workers=workers) as pool:
-        return list(pool.map(lambda job: SPDSolver(job[0], analysis=job[1]), zip(matrices, analyses)))
+    # the first matrix in this thread, the others in the shared pool (threads are started once)
+    futures = [_pool(workers - 1).submit(SPDSolver, A, analysis=a) for A, a in zip(matrices[1:], analyses[1:])]
+    first = SPDSolver(matrices[0], analysis=analyses[0])
+    return [first] + [f.result() for f in futures]
+
+
+_POOLS: dict = {}
+
+
+def _pool(workers):
+    """A process-wide thread pool of ``workers`` threads, made on first use (and again in a forked
+    child, whose copy of the parent's pool has no threads)."""
+    key = (os.getpid(), workers)
+    if key not in _POOLS:
+        _POOLS[key] = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="geomlab-factorize")
+    return _POOLS[key]

@@ -193,3 +193,23 @@ def test_spd_solvers_side_by_side_equal_one_after_the_other():
         assert np.linalg.norm(A @ s.solve(b) - b) <= 1e-11 * np.linalg.norm(b)
     with pytest.raises(ValueError, match="one per matrix"):
         spd_solvers(mats, analyses=[shared])
+
+
+@needs_numba
+def test_spd_solvers_work_in_a_forked_child():
+    # the factorization pool is per process: a fork child must not wait on the parent's threads
+    import multiprocessing as mp
+    if "fork" not in mp.get_all_start_methods():
+        pytest.skip("no fork on this platform")
+    mats = [heat_matrix(*meshgen.icosphere(2), t) for t in (1e-3, 1e-2)]
+    spd_solvers(mats, threads=2)                                  # the parent's pool exists
+    ctx = mp.get_context("fork")
+    with ctx.Pool(1) as pool:
+        res = pool.apply_async(_factorize_two_in_child, (mats,))
+        assert res.get(timeout=60) is True
+
+
+def _factorize_two_in_child(mats):
+    b = np.ones(mats[0].shape[0])
+    return all(np.linalg.norm(A @ s.solve(b) - b) <= 1e-11 * np.linalg.norm(b)
+               for A, s in zip(mats, spd_solvers(mats, threads=2)))
