@@ -22,9 +22,10 @@ steps, each a plain-Python function over arrays (readable, and run interpreted b
 3. **Numeric factorization** (:func:`ldl_factorize`), up-looking: row :math:`k` of :math:`L` is
    the solution of a sparse triangular system whose pattern is the reach of row :math:`k` of
    :math:`A` in the elimination tree; :math:`d_k = a_{kk} - \sum_j l_{kj}^2 d_j`.  The matrix is
-   positive definite exactly when every :math:`d_k > 0`; the first :math:`d_k \le n\varepsilon\,a_{kk}`
-   stops the factorization and names the pivot (a singular semidefinite matrix, such as a
-   Laplacian without constraints, leaves a last pivot of rounding size instead of 0).
+   positive definite exactly when every :math:`d_k > 0`; the first :math:`d_k \le 16\varepsilon\,a_{kk}`
+   stops the factorization and names the pivot (such a pivot has no correct digit; a singular
+   semidefinite matrix, such as a Laplacian without constraints, leaves a last pivot of rounding
+   size, of either sign, instead of 0 — usually caught, not always, as by any Cholesky).
 
 Solving :math:`Ax = b` is then :math:`x = P^T L^{-T} D^{-1} L^{-1} P b` (:meth:`LDLFactor.solve`).
 
@@ -45,6 +46,9 @@ from .accel import compiled, runs_interpreted
 from .minimum_degree import minimum_degree, symmetric_adjacency
 
 __all__ = ["nested_dissection", "SymbolicLDL", "LDLFactor", "ldl_factorize"]
+
+#: a pivot d_k <= PIVOT_RTOL * a_kk is refused (not positive definite, or singular to working precision)
+PIVOT_RTOL = 16 * np.finfo(float).eps
 
 #: nested dissection is tried as well when minimum degree leaves more multiply-adds per row than this.
 #: Its search costs about 2.4 us per row and can save up to half of the numeric factorization
@@ -514,7 +518,7 @@ def ldl_factorize(A, analysis: SymbolicLDL | None = None, *, method: str = "auto
     Raises
     ------
     NotPositiveDefinite (a ValueError)
-        A pivot ``d_k <= n * eps * a_kk``: ``A`` is not positive definite, or singular up to rounding.
+        A pivot ``d_k <= 16 eps a_kk``: ``A`` is not positive definite, or singular to working precision.
     ValueError
         ``analysis`` is of another pattern.
     """
@@ -529,9 +533,11 @@ def ldl_factorize(A, analysis: SymbolicLDL | None = None, *, method: str = "auto
     Lx = np.empty(S.nnz_L)
     D = np.empty(n)
     kernel = _ldl_numeric if runs_interpreted(S.method) else compiled(_ldl_numeric)
-    # a singular positive semidefinite matrix leaves a last pivot of rounding size, about
-    # (number of operations) * eps * a_kk: pivots up to n * eps relative to a_kk are refused
-    k = kernel(n, S._Bp, S._Bi, Bx, S._Lp, S._parent, Li, Lx, D, max(n, 10) * np.finfo(float).eps)
+    # a pivot below 16 eps a_kk has no correct digit: the matrix is singular to working precision
+    # (a singular semidefinite one, such as a Laplacian without constraints, leaves such a pivot,
+    # measured 2-140 eps a_kk, of either sign); legitimate pivots of badly shaped meshes reach
+    # 600 eps a_kk (needles: a_kk ~ 1e16), so the bound must stay small
+    k = kernel(n, S._Bp, S._Bi, Bx, S._Lp, S._parent, Li, Lx, D, PIVOT_RTOL)
     if k < n:
         raise NotPositiveDefinite(S.order[k], D[k], n)
     return LDLFactor(S, Li, Lx, D)
