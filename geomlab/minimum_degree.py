@@ -29,17 +29,36 @@ _VARIABLE = 0
 _ELEMENT = 1
 _DEAD = 2        # an absorbed element, or a variable merged into another supervariable / eliminated
 
+# columns of the node record ``nd`` of the kernel (int32)
+_PE = 0          # start of the node's list in the workspace iw
+_LN = 1          # length of the list
+_ELEN = 2        # a variable: how many of the entries are elements
+_NV = 3          # supervariable size (0 once merged / eliminated, negative while in L_p)
+_KIND = 4        # _VARIABLE, _ELEMENT or _DEAD
+_DEG = 5         # approximate external degree (an element: the weighted size of L_e)
+_W = 6           # marks (compared against the counter wflg)
+_HVAL = 7        # hash of the variable's list
+_NEXT = 8        # the next and previous variable in the degree bucket
+_PREV = 9
+_FIELDS = 10
+_MARK_LIMIT = 2**31 - 1
+_INT32_WORKSPACE = 2**29   # the workspace (at most ~2.4x this) and the marks stay below 2**31
+
 
 def _approximate_minimum_degree(n, adj_ptr, adj_idx):
     """Elimination order (``order[k]`` = the vertex eliminated k-th) of the graph ``adj``.
 
-    Quotient graph in one workspace ``iw``: node ``i`` owns ``iw[pe[i]:pe[i] + ln[i]]``; for a
-    variable the first ``elen[i]`` entries are its elements ``E_i``, the rest its variables
-    ``A_i``; for an element the entries are its variables ``L_e``.  ``nv[i]`` is the size of
-    supervariable ``i`` (0 once merged or eliminated; negative while ``i`` is in the new
-    element ``L_p``), ``degree[i]`` its approximate external degree (for an element: the
-    weighted size of ``L_e``).  Members of a supervariable are a linked list
-    (``first``/``last``/``link``), emitted when it is eliminated.
+    Quotient graph in one workspace ``iw``: node ``i`` owns ``iw[pe:pe + ln]`` (``pe, ln =
+    nd[i, _PE], nd[i, _LN]``); for a variable the first ``nd[i, _ELEN]`` entries are its
+    elements ``E_i``, the rest its variables ``A_i``; for an element the entries are its
+    variables ``L_e``.  ``nd[i, _NV]`` is the size of supervariable ``i`` (0 once merged or
+    eliminated; negative while ``i`` is in the new element ``L_p``), ``nd[i, _DEG]`` its
+    approximate external degree (for an element: the weighted size of ``L_e``).  Members of a
+    supervariable are a linked list (``first``/``last``/``link``), emitted when it is
+    eliminated.  All work arrays are int32 and the fields of a node read together are one
+    row of ``nd``: the kernel is bound by memory latency (random access into the graph), so
+    halving the footprint and touching one cache line per node instead of eight is what
+    makes it fast.
     """
     order = np.empty(n, dtype=np.int64)
     if n == 0:
@@ -55,45 +74,41 @@ def _approximate_minimum_degree(n, adj_ptr, adj_idx):
     n_sparse = n - n_dense
     nnz = adj_ptr[n]
     iwlen = nnz + nnz // 5 + 2 * n
-    iw = np.empty(iwlen, dtype=np.int64)
-    pe = np.zeros(n, dtype=np.int64)
-    ln = np.zeros(n, dtype=np.int64)
-    elen = np.zeros(n, dtype=np.int64)
-    nv = np.ones(n, dtype=np.int64)
-    kind = np.zeros(n, dtype=np.int64)
-    degree = np.zeros(n, dtype=np.int64)
-    w = np.zeros(n, dtype=np.int64)
-    head = np.full(n + 1, -1, dtype=np.int64)      # degree buckets (doubly linked)
-    nxt = np.full(n, -1, dtype=np.int64)
-    prv = np.full(n, -1, dtype=np.int64)
-    hhead = np.full(n, -1, dtype=np.int64)         # hash buckets of the supervariable detection
-    hnext = np.full(n, -1, dtype=np.int64)
-    hval = np.zeros(n, dtype=np.int64)
-    first = np.arange(n, dtype=np.int64)           # members of each supervariable
-    last = np.arange(n, dtype=np.int64)
-    link = np.full(n, -1, dtype=np.int64)
-    scratch = np.empty(n, dtype=np.int64)
+    iw = np.empty(iwlen, dtype=np.int32)
+    # the per-node fields read together live in one record (one cache line instead of eight)
+    nd = np.zeros((n, _FIELDS), dtype=np.int32)
+    for i in range(n):
+        nd[i, _NV] = 1
+        nd[i, _NEXT] = -1
+        nd[i, _PREV] = -1
+    head = np.full(n + 1, -1, dtype=np.int32)      # degree buckets (doubly linked)
+    hhead = np.full(n, -1, dtype=np.int32)         # hash buckets of the supervariable detection
+    hnext = np.full(n, -1, dtype=np.int32)
+    first = np.arange(n, dtype=np.int32)           # members of each supervariable
+    last = np.arange(n, dtype=np.int32)
+    link = np.full(n, -1, dtype=np.int32)
+    scratch = np.empty(n, dtype=np.int32)
     pfree = 0
     for i in range(n):
-        pe[i] = pfree
+        nd[i, _PE] = pfree
         if is_dense[i]:
-            kind[i] = _DEAD
-            nv[i] = 0
+            nd[i, _KIND] = _DEAD
+            nd[i, _NV] = 0
             continue
         for q in range(adj_ptr[i], adj_ptr[i + 1]):
             j = adj_idx[q]
             if not is_dense[j]:
                 iw[pfree] = j
                 pfree += 1
-        ln[i] = pfree - pe[i]
-        degree[i] = ln[i]
+        nd[i, _LN] = pfree - nd[i, _PE]
+        nd[i, _DEG] = nd[i, _LN]
     mindeg = n
     for i in range(n):
-        if kind[i] == _VARIABLE:
-            d = degree[i]
-            nxt[i] = head[d]
+        if nd[i, _KIND] == _VARIABLE:
+            d = nd[i, _DEG]
+            nd[i, _NEXT] = head[d]
             if head[d] >= 0:
-                prv[head[d]] = i
+                nd[head[d], _PREV] = i
             head[d] = i
             if d < mindeg:
                 mindeg = d
@@ -105,125 +120,125 @@ def _approximate_minimum_degree(n, adj_ptr, adj_idx):
         while head[mindeg] < 0:
             mindeg += 1
         p = head[mindeg]
-        head[mindeg] = nxt[p]
-        if nxt[p] >= 0:
-            prv[nxt[p]] = -1
-        nvpiv = nv[p]
+        head[mindeg] = nd[p, _NEXT]
+        if nd[p, _NEXT] >= 0:
+            nd[nd[p, _NEXT], _PREV] = -1
+        nvpiv = nd[p, _NV]
         nel += nvpiv
-        nv[p] = -nvpiv                       # p is not part of its own L_p
+        nd[p, _NV] = -nvpiv                       # p is not part of its own L_p
         # ---- 2. the new element L_p = (A_p u union of L_e, e in E_p) \ p, into scratch
         cnt = 0
         degme = 0
-        base = pe[p]
-        for t in range(ln[p]):
+        base = nd[p, _PE]
+        for t in range(nd[p, _LN]):
             q = iw[base + t]
-            if t < elen[p]:
-                if kind[q] != _ELEMENT:
+            if t < nd[p, _ELEN]:
+                if nd[q, _KIND] != _ELEMENT:
                     continue
-                for s in range(pe[q], pe[q] + ln[q]):
+                for s in range(nd[q, _PE], nd[q, _PE] + nd[q, _LN]):
                     i = iw[s]
-                    if kind[i] == _VARIABLE and nv[i] > 0:
-                        degme += nv[i]
-                        nv[i] = -nv[i]
+                    if nd[i, _KIND] == _VARIABLE and nd[i, _NV] > 0:
+                        degme += nd[i, _NV]
+                        nd[i, _NV] = -nd[i, _NV]
                         scratch[cnt] = i
                         cnt += 1
-                kind[q] = _DEAD              # element absorption: e is contained in the new p
-                ln[q] = 0
+                nd[q, _KIND] = _DEAD              # element absorption: e is contained in the new p
+                nd[q, _LN] = 0
             else:
                 i = q
-                if kind[i] == _VARIABLE and nv[i] > 0:
-                    degme += nv[i]
-                    nv[i] = -nv[i]
+                if nd[i, _KIND] == _VARIABLE and nd[i, _NV] > 0:
+                    degme += nd[i, _NV]
+                    nd[i, _NV] = -nd[i, _NV]
                     scratch[cnt] = i
                     cnt += 1
         for t in range(cnt):                 # L_p's variables leave their degree buckets
             i = scratch[t]
-            if prv[i] >= 0:
-                nxt[prv[i]] = nxt[i]
+            if nd[i, _PREV] >= 0:
+                nd[nd[i, _PREV], _NEXT] = nd[i, _NEXT]
             else:
-                head[degree[i]] = nxt[i]
-            if nxt[i] >= 0:
-                prv[nxt[i]] = prv[i]
-        old_len = ln[p]
-        kind[p] = _ELEMENT
-        elen[p] = 0
-        ln[p] = 0
+                head[nd[i, _DEG]] = nd[i, _NEXT]
+            if nd[i, _NEXT] >= 0:
+                nd[nd[i, _NEXT], _PREV] = nd[i, _PREV]
+        old_len = nd[p, _LN]
+        nd[p, _KIND] = _ELEMENT
+        nd[p, _ELEN] = 0
+        nd[p, _LN] = 0
         if cnt > old_len:                    # does not fit where A_p was: append (compact first if full)
             if pfree + cnt > iwlen:
                 live = 0
                 for i in range(n):
-                    if kind[i] != _DEAD:
-                        live += ln[i]
+                    if nd[i, _KIND] != _DEAD:
+                        live += nd[i, _LN]
                 size = iwlen
                 if live + cnt + (live + cnt) // 10 + n > size:
                     size = 2 * (live + cnt) + 2 * n  # compaction alone is not enough: grow
-                fresh = np.empty(size, dtype=np.int64)
+                fresh = np.empty(size, dtype=np.int32)
                 pfree = 0
                 for i in range(n):
-                    if kind[i] != _DEAD:
-                        for s in range(ln[i]):
-                            fresh[pfree + s] = iw[pe[i] + s]
-                        pe[i] = pfree
-                        pfree += ln[i]
+                    if nd[i, _KIND] != _DEAD:
+                        for s in range(nd[i, _LN]):
+                            fresh[pfree + s] = iw[nd[i, _PE] + s]
+                        nd[i, _PE] = pfree
+                        pfree += nd[i, _LN]
                 iw = fresh
                 iwlen = size
-            pe[p] = pfree
+            nd[p, _PE] = pfree
             pfree += cnt
         for t in range(cnt):
-            iw[pe[p] + t] = scratch[t]
-        ln[p] = cnt
-        degree[p] = degme
-        # ---- 3. |L_e \ L_p| for every element e next to L_p: w[e] - wflg
-        if wflg > 4611686018427387904 - 4 * n:    # (never in practice) restart the marks
+            iw[nd[p, _PE] + t] = scratch[t]
+        nd[p, _LN] = cnt
+        nd[p, _DEG] = degme
+        # ---- 3. |L_e \ L_p| for every element e next to L_p: nd[e, _W] - wflg
+        if wflg > _MARK_LIMIT - 3 * n:           # (rarely) restart the marks before int32 overflows
             for i in range(n):
-                w[i] = 0
+                nd[i, _W] = 0
             wflg = 1
         for t in range(cnt):
-            i = iw[pe[p] + t]
-            nvi = -nv[i]
-            for s in range(pe[i], pe[i] + elen[i]):
+            i = iw[nd[p, _PE] + t]
+            nvi = -nd[i, _NV]
+            for s in range(nd[i, _PE], nd[i, _PE] + nd[i, _ELEN]):
                 e = iw[s]
-                if kind[e] != _ELEMENT:
+                if nd[e, _KIND] != _ELEMENT:
                     continue
-                if w[e] >= wflg:
-                    w[e] -= nvi
+                if nd[e, _W] >= wflg:
+                    nd[e, _W] -= nvi
                 else:
-                    w[e] = degree[e] + wflg - nvi
+                    nd[e, _W] = nd[e, _DEG] + wflg - nvi
         # ---- 4. prune each list of L_p, bound its degree, mass elimination, hash
         for t in range(cnt):
-            i = iw[pe[p] + t]
-            nvi = -nv[i]
-            start = pe[i]
+            i = iw[nd[p, _PE] + t]
+            nvi = -nd[i, _NV]
+            start = nd[i, _PE]
             deg = 0
             ke = 0
             h = 0
-            for s in range(start, start + elen[i]):
+            for s in range(start, start + nd[i, _ELEN]):
                 e = iw[s]
-                if kind[e] != _ELEMENT:
+                if nd[e, _KIND] != _ELEMENT:
                     continue
-                dext = w[e] - wflg
+                dext = nd[e, _W] - wflg
                 if dext > 0:
                     deg += dext
                     iw[start + ke] = e
                     ke += 1
-                    h += e
+                    h += int(e)
                 else:                        # L_e inside L_p: aggressive absorption of e
-                    kind[e] = _DEAD
-                    ln[e] = 0
+                    nd[e, _KIND] = _DEAD
+                    nd[e, _LN] = 0
             kv = 0
-            for s in range(start + elen[i], start + ln[i]):
+            for s in range(start + nd[i, _ELEN], start + nd[i, _LN]):
                 j = iw[s]
-                if kind[j] == _VARIABLE and nv[j] > 0:   # outside L_p (inside: covered by p)
-                    deg += nv[j]
+                if nd[j, _KIND] == _VARIABLE and nd[j, _NV] > 0:   # outside L_p (inside: covered by p)
+                    deg += nd[j, _NV]
                     iw[start + ke + kv] = j
                     kv += 1
-                    h += j
+                    h += int(j)
             if ke == 0 and kv == 0:
                 # only p is left next to i: i is eliminated together with p (mass elimination)
-                kind[i] = _DEAD
-                ln[i] = 0
-                elen[i] = 0
-                nv[i] = 0
+                nd[i, _KIND] = _DEAD
+                nd[i, _LN] = 0
+                nd[i, _ELEN] = 0
+                nd[i, _NV] = 0
                 degme -= nvi
                 nvpiv += nvi
                 nel += nvi
@@ -234,44 +249,44 @@ def _approximate_minimum_degree(n, adj_ptr, adj_idx):
             if kv > 0:
                 iw[start + ke + kv] = iw[start + ke]
             iw[start + ke] = p
-            elen[i] = ke + 1
-            ln[i] = ke + kv + 1
-            if deg < degree[i]:
-                degree[i] = deg
+            nd[i, _ELEN] = ke + 1
+            nd[i, _LN] = ke + kv + 1
+            if deg < nd[i, _DEG]:
+                nd[i, _DEG] = deg
             h = (h + p) % n
-            hval[i] = h
+            nd[i, _HVAL] = h
             hnext[i] = hhead[h]
             hhead[h] = i
-        wflg += n + 1                        # past every w[e] of this step
+        wflg += n + 1                        # past every nd[e, _W] of this step
         # ---- 5. supervariables: variables of L_p with identical lists are merged
         for t in range(cnt):
-            i0 = iw[pe[p] + t]
-            if nv[i0] >= 0:
+            i0 = iw[nd[p, _PE] + t]
+            if nd[i0, _NV] >= 0:
                 continue
-            h = hval[i0]
+            h = nd[i0, _HVAL]
             i = hhead[h]
             hhead[h] = -1
             while i >= 0:
-                if nv[i] < 0:
-                    for s in range(pe[i], pe[i] + ln[i]):
-                        w[iw[s]] = wflg
+                if nd[i, _NV] < 0:
+                    for s in range(nd[i, _PE], nd[i, _PE] + nd[i, _LN]):
+                        nd[iw[s], _W] = wflg
                     prev_j = i
                     j = hnext[i]
                     while j >= 0:
-                        same = nv[j] < 0 and ln[j] == ln[i] and elen[j] == elen[i]
+                        same = nd[j, _NV] < 0 and nd[j, _LN] == nd[i, _LN] and nd[j, _ELEN] == nd[i, _ELEN]
                         if same:
-                            for s in range(pe[j], pe[j] + ln[j]):
-                                if w[iw[s]] != wflg:
+                            for s in range(nd[j, _PE], nd[j, _PE] + nd[j, _LN]):
+                                if nd[iw[s], _W] != wflg:
                                     same = False
                                     break
                         if same:                 # j is indistinguishable from i: absorb it
-                            nv[i] += nv[j]
-                            nv[j] = 0
-                            kind[j] = _DEAD
-                            ln[j] = 0
-                            elen[j] = 0
-                            if degree[j] < degree[i]:
-                                degree[i] = degree[j]
+                            nd[i, _NV] += nd[j, _NV]
+                            nd[j, _NV] = 0
+                            nd[j, _KIND] = _DEAD
+                            nd[j, _LN] = 0
+                            nd[j, _ELEN] = 0
+                            if nd[j, _DEG] < nd[i, _DEG]:
+                                nd[i, _DEG] = nd[j, _DEG]
                             link[last[i]] = first[j]
                             last[i] = last[j]
                             hnext[prev_j] = hnext[j]
@@ -283,29 +298,29 @@ def _approximate_minimum_degree(n, adj_ptr, adj_idx):
         # ---- 6. final degrees, back into the buckets; L_p keeps its principal variables
         kept = 0
         for t in range(cnt):
-            i = iw[pe[p] + t]
-            if nv[i] >= 0:
+            i = iw[nd[p, _PE] + t]
+            if nd[i, _NV] >= 0:
                 continue
-            nvi = -nv[i]
-            nv[i] = nvi
-            d = degree[i] + degme - nvi
+            nvi = -nd[i, _NV]
+            nd[i, _NV] = nvi
+            d = nd[i, _DEG] + degme - nvi
             if d > n_sparse - nel - nvi:
                 d = n_sparse - nel - nvi
-            degree[i] = d
-            nxt[i] = head[d]
-            prv[i] = -1
+            nd[i, _DEG] = d
+            nd[i, _NEXT] = head[d]
+            nd[i, _PREV] = -1
             if head[d] >= 0:
-                prv[head[d]] = i
+                nd[head[d], _PREV] = i
             head[d] = i
             if d < mindeg:
                 mindeg = d
-            iw[pe[p] + kept] = i
+            iw[nd[p, _PE] + kept] = i
             kept += 1
-        ln[p] = kept
-        nv[p] = nvpiv
-        degree[p] = degme
+        nd[p, _LN] = kept
+        nd[p, _NV] = nvpiv
+        nd[p, _DEG] = degme
         if kept == 0:
-            kind[p] = _DEAD
+            nd[p, _KIND] = _DEAD
         # ---- 7. p and everything eliminated with it take the next positions
         v = first[p]
         while v >= 0:
@@ -391,7 +406,8 @@ def minimum_degree(A, *, method: str = "auto") -> np.ndarray:
     Raises
     ------
     ValueError
-        ``A`` is not square, or ``method`` is not one of the three names (or is
+        ``A`` is not square, its graph has more than ~5e8 entries (the kernel works in int32),
+        or ``method`` is not one of the three names (or is
         ``"compiled"`` without numba).
 
     Notes
@@ -443,6 +459,9 @@ def minimum_degree(A, *, method: str = "auto") -> np.ndarray:
     """
     python = runs_interpreted(method)
     ptr, idx = symmetric_adjacency(A, method=method)
+    if len(idx) + 4 * len(ptr) > _INT32_WORKSPACE:
+        raise ValueError(f"A: the int32 kernel takes at most about {_INT32_WORKSPACE} graph entries "
+                         f"(nnz of A + A^T off the diagonal, plus 4n), got {len(idx) + 4 * len(ptr)}")
     kernel = _approximate_minimum_degree if python else compiled(_approximate_minimum_degree)
     n = len(ptr) - 1
     return kernel(n, ptr, idx)

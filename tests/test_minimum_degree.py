@@ -91,6 +91,20 @@ def test_python_and_compiled_agree_mid():
     assert np.array_equal(minimum_degree(A, method="python"), minimum_degree(A, method="compiled"))
 
 
+@needs_numba
+def test_python_and_compiled_agree_coupled_copies():
+    """Two copies of a mesh matrix joined on a few rows, one row dense (left out, ordered last)."""
+    A = mesh_matrix(*meshgen.icosphere(2))
+    n = A.shape[0]
+    rows = np.random.default_rng(5).choice(n, 10, replace=False)
+    C = sp.coo_matrix((np.ones(10), (rows, rows + n)), shape=(2 * n, 2 * n)).tolil()
+    C[0, :] = 1.0
+    B = (sp.block_diag([A, A]) + C + C.T).tocsr()
+    order = minimum_degree(B, method="python")
+    assert is_permutation(order, 2 * n) and order[-1] == 0
+    assert np.array_equal(order, minimum_degree(B, method="compiled"))
+
+
 def test_path_has_no_fill():
     n = 40
     order = minimum_degree(path(n), method="python")
