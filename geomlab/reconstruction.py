@@ -236,7 +236,7 @@ class RBFImplicit:
     Examples
     --------
     >>> F = RBFImplicit([[0, 0, 0.]], [[0, 0, 1.]], epsilon=0.1, kernel="wendland", width=1.0)
-    >>> np.round(F([[0, 0, 0.], [0, 0, 0.1]]), 12)
+    >>> np.round(F([[0, 0, 0.], [0, 0, 0.1]]), 12) + 0.0      # + 0.0: the sign of a rounded zero is noise
     array([0. , 0.1])
     """
 
