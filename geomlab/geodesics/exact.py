@@ -439,7 +439,6 @@ class ExactGeodesics:
         self.n, self.m = V.shape[0], F.shape[0]
         E, EF, FE = topo.edges, topo.edge_faces, topo.face_edges
         self.edges, self.edge_faces = E, EF
-        ne = E.shape[0]
         A, B = V[E[:, 0]], V[E[:, 1]]
         L = np.linalg.norm(B - A, axis=1)
         scale = float(np.mean(L)) if L.size else 1.0
