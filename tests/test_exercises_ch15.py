@@ -206,7 +206,8 @@ def test_warm_ups_keep_their_behaviour():
     assert ch15.check_heat_normalize_gradient(SOL.my_heat_normalize_gradient)
     assert ch15.check_fmm_update(SOL.my_fmm_update)
     assert ch15.check_window_distance(SOL.my_window_distance)
-    r = ch15.check_heat_normalize_gradient(lambda G: -G / np.linalg.norm(G, axis=1, keepdims=True))
+    with np.errstate(invalid="ignore"):                                    # the naive answer's 0/0
+        r = ch15.check_heat_normalize_gradient(lambda G: -G / np.linalg.norm(G, axis=1, keepdims=True))
     assert not r and r.implemented and "zero rows" in r.message            # NaN on zero rows
     r = ch15.check_fmm_update(lambda a, b, TA, TB: np.minimum(TA + np.linalg.norm(a, axis=1),
                                                              TB + np.linalg.norm(b, axis=1)))
