@@ -105,18 +105,13 @@ def real_meshes(quick):
 
 
 def _component_of(V, F, s):
-    """The submesh (V, F, new index of s) of the vertex-connected component of vertex ``s``."""
-    import scipy.sparse as sp
-    from scipy.sparse.csgraph import connected_components
-    n = len(V)
-    E = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
-    _, label = connected_components(sp.coo_matrix((np.ones(len(E)), (E[:, 0], E[:, 1])), shape=(n, n)),
-                                    directed=False)
-    keep = label == label[s]
-    remap = np.full(n, -1)
-    remap[keep] = np.arange(int(keep.sum()))
-    Fk = remap[F[keep[F[:, 0]]]]
-    return V[keep], Fk, int(remap[s])
+    """The submesh (V, F, new index of s) of the component of vertex ``s`` (geomlab.mesh.split_components)."""
+    from geomlab.mesh import split_components
+    for Vi, Fi, vertices, _ in split_components(V, F):
+        where = np.flatnonzero(vertices == s)
+        if where.size:
+            return Vi, Fi, int(where[0])
+    raise ValueError(f"vertex {s} is on no face")
 
 
 def _label(name, F):

@@ -29,7 +29,7 @@ import scipy.sparse.linalg as spla
 
 from ._validate import as_choice, as_nonnegative_int, as_positive
 from .accel import numba_available
-from .sparse_ldl import NotPositiveDefinite, SymbolicLDL, ldl_factorize
+from .sparse_ldl import NotPositiveDefinite, SymbolicLDL, canonical_csr, ldl_factorize
 
 __all__ = ["SPDSolver", "cholesky_analysis", "spd_solvers"]
 
@@ -97,13 +97,8 @@ class SPDSolver:
                 raise ValueError(f"A: expected a square matrix, got an array of shape {A.shape}")
         if A.dtype.kind not in "iuf":
             raise ValueError(f"A: expected a real matrix, got dtype {A.dtype}")
-        self.A = sp.csr_matrix(A, dtype=np.float64)
-        if not self.A.has_canonical_format:              # sorted indices, duplicates summed: one pattern per matrix
-            self.A = self.A.copy()
-            self.A.sum_duplicates()
+        self.A = canonical_csr(A)                        # sorted indices, duplicates summed: one pattern per matrix
         n = self.A.shape[0]
-        if self.A.shape[0] != self.A.shape[1]:
-            raise ValueError(f"A: expected a square matrix, got shape {self.A.shape}")
         if not np.all(np.isfinite(self.A.data)):
             raise ValueError("A: contains NaN or inf entries; expected a finite matrix")
         self.backend = None
@@ -274,13 +269,7 @@ def cholesky_analysis(A):
     (the SuperLU fallback orders every matrix itself).  Pass it as ``SPDSolver(B, analysis=...)``
     for every ``B`` with the same pattern, or its ``submatrix(keep, B)`` for a principal block.
     """
-    if not numba_available():
-        return None
-    A = sp.csr_matrix(A, dtype=np.float64)
-    if not A.has_canonical_format:
-        A = A.copy()
-        A.sum_duplicates()
-    return SymbolicLDL(A)
+    return SymbolicLDL(A) if numba_available() else None
 
 
 def spd_solvers(matrices, *, analyses=None, threads: int | None = None) -> list:

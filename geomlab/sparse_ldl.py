@@ -45,7 +45,7 @@ import scipy.sparse as sp
 from .accel import compiled, runs_interpreted
 from .minimum_degree import minimum_degree, symmetric_adjacency
 
-__all__ = ["nested_dissection", "SymbolicLDL", "LDLFactor", "ldl_factorize"]
+__all__ = ["nested_dissection", "SymbolicLDL", "LDLFactor", "ldl_factorize", "canonical_csr", "NotPositiveDefinite"]
 
 #: a pivot d_k <= PIVOT_RTOL * a_kk is refused (not positive definite, or singular to working precision)
 PIVOT_RTOL = 16 * np.finfo(float).eps
@@ -338,7 +338,7 @@ class SymbolicLDL:
     """
 
     def __init__(self, A, *, order=None, method: str = "auto"):
-        A = _canonical_csr(A)
+        A = canonical_csr(A)
         n = A.shape[0]
         self.n = n
         self.method = method
@@ -347,35 +347,19 @@ class SymbolicLDL:
             # approximate minimum degree first; nested dissection too when the factorization is
             # heavy enough (flops per row) for its better separators to pay for the search
             self.ordering = "minimum degree"
-            self._analyse(A, minimum_degree(A, method=method))
-            if self.flops > TRY_DISSECTION_FLOPS_PER_ROW * max(n, 1):
-                best = (self.flops, self.order, self._Bp, self._Bi, self._source, self._parent, self._Lp)
-                self._analyse(A, nested_dissection(A, method=method))
-                if self.flops < best[0]:
-                    self.ordering = "nested dissection"
-                else:
-                    self.flops, self.order, self._Bp, self._Bi, self._source, self._parent, self._Lp = best
+            best = _symbolic(A, minimum_degree(A, method=method), method)
+            if best[-1] > TRY_DISSECTION_FLOPS_PER_ROW * max(n, 1):
+                other = _symbolic(A, nested_dissection(A, method=method), method)
+                if other[-1] < best[-1]:
+                    best, self.ordering = other, "nested dissection"
         else:
             order = np.asarray(order, dtype=np.int64)
             if order.shape != (n,) or not np.array_equal(np.sort(order), np.arange(n)):
                 raise ValueError(f"order: expected a permutation of 0..{n - 1}, got an array of shape {order.shape}")
             self.ordering = "given"
-            self._analyse(A, order)
+            best = _symbolic(A, order, method)
+        self.order, self._Bp, self._Bi, self._source, self._parent, self._Lp, self.flops = best
         self.nnz_L = int(self._Lp[-1])
-
-    def _analyse(self, A, order):
-        n = self.n
-        python = runs_interpreted(self.method)
-        inverse = np.empty(n, dtype=np.int64)
-        inverse[order] = np.arange(n)
-        k_perm = _permuted_lower if python else compiled(_permuted_lower)
-        k_tree = _etree_counts if python else compiled(_etree_counts)
-        indptr, indices = A.indptr.astype(np.int64), A.indices.astype(np.int64)
-        self._Bp, self._Bi, self._source = k_perm(n, indptr, indices, inverse)
-        self._parent, self._Lp = k_tree(n, self._Bp, self._Bi)
-        self.order = order
-        counts = np.diff(self._Lp)
-        self.flops = float(np.sum(counts * (counts + 3.0) / 2.0))
 
     def matches(self, A) -> bool:
         """Whether the canonical CSR matrix ``A`` has exactly the analysed pattern."""
@@ -396,7 +380,24 @@ class SymbolicLDL:
         return SymbolicLDL(A_sub, order=sub[sub >= 0], method=self.method)
 
 
-def _canonical_csr(A):
+def _symbolic(A, order, method):
+    """``(order, Bp, Bi, source, parent, Lp, flops)``: the permuted pattern, elimination tree and
+    column pointers of ``L`` for the canonical CSR ``A`` in the elimination ``order``."""
+    n = A.shape[0]
+    python = runs_interpreted(method)
+    inverse = np.empty(n, dtype=np.int64)
+    inverse[order] = np.arange(n)
+    k_perm = _permuted_lower if python else compiled(_permuted_lower)
+    k_tree = _etree_counts if python else compiled(_etree_counts)
+    Bp, Bi, source = k_perm(n, A.indptr.astype(np.int64), A.indices.astype(np.int64), inverse)
+    parent, Lp = k_tree(n, Bp, Bi)
+    counts = np.diff(Lp)
+    return order, Bp, Bi, source, parent, Lp, float(np.sum(counts * (counts + 3.0) / 2.0))
+
+
+def canonical_csr(A):
+    """``A`` as a float64 CSR matrix in canonical form (sorted indices, no duplicates); a copy only
+    when it was not canonical.  Raises ValueError if ``A`` is not square."""
     A = sp.csr_matrix(A, dtype=np.float64)
     if A.shape[0] != A.shape[1]:
         raise ValueError(f"A: expected a square matrix, got shape {A.shape}")
@@ -522,7 +523,7 @@ def ldl_factorize(A, analysis: SymbolicLDL | None = None, *, method: str = "auto
     ValueError
         ``analysis`` is of another pattern.
     """
-    A = _canonical_csr(A)
+    A = canonical_csr(A)
     S = SymbolicLDL(A, method=method) if analysis is None else analysis
     if not S.matches(A):
         raise ValueError(f"analysis: of another sparsity pattern than A (shape {A.shape}, {A.nnz} entries); "

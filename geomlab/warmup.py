@@ -18,10 +18,14 @@ import sys
 import time
 
 
-def _spd(L):
-    """``I - L`` (L negative semidefinite): a small SPD matrix with a mesh's pattern."""
+def _factorize_once(V, F):
+    """Order, analyse, factorize and solve ``I - L`` (L the cotangent Laplacian: SPD) with the compiled kernels."""
+    import numpy as np
     import scipy.sparse as sp
-    return (sp.identity(L.shape[0], format="csr") - L).tocsr()
+    from .laplacian import cotan_laplacian
+    from .sparse_ldl import SymbolicLDL, ldl_factorize
+    A = (sp.identity(len(V), format="csr") - cotan_laplacian(V, F)).tocsr()
+    return ldl_factorize(A, SymbolicLDL(A, method="compiled")).solve(np.ones(len(V)))
 
 
 def warm_up(log=print) -> list[str]:
@@ -43,8 +47,6 @@ def warm_up(log=print) -> list[str]:
     from .geodesics.fast_marching import FastMarching
     from .intrinsic import intrinsic_delaunay
     from .normal_estimation import pca_normals
-    from .laplacian import cotan_laplacian
-    from .sparse_ldl import SymbolicLDL, ldl_factorize
 
     V, F = meshgen.icosphere(1)
     Vd, Fd = meshgen.disk(4, 12)                    # obtuse angles: the unfolding kernel runs too
@@ -56,8 +58,7 @@ def warm_up(log=print) -> list[str]:
         "intrinsic Delaunay": lambda: intrinsic_delaunay(V, F, method="compiled"),
         "discrete geodesic graph": lambda: DiscreteGeodesicGraph(V, F, eps=0.1, method="compiled"),
         "PCA normals": lambda: pca_normals(V, k=6),
-        "sparse LDL^T": lambda: ldl_factorize(_spd(cotan_laplacian(V, F)),
-                                              SymbolicLDL(_spd(cotan_laplacian(V, F)), method="compiled")).solve([1.0] * len(V)),
+        "sparse LDL^T": lambda: _factorize_once(V, F),
     }
     done = []
     for name, step in steps.items():

@@ -6,20 +6,14 @@ import pytest
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from geomlab import data, laplacian, meshgen
+from geomlab import data, meshgen
 from geomlab.accel import numba_available
 from geomlab.minimum_degree import minimum_degree
 from geomlab.sparse_ldl import SymbolicLDL
+from sparse_support import is_permutation, mesh_matrix
 
 needs_numba = pytest.mark.skipif(not numba_available(), reason="numba is not installed")
 FAST = "compiled" if numba_available() else "python"
-
-
-def mesh_matrix(V, F):
-    """``M - 1e-4 L_w`` (L_w is negative semi-definite: the diagonal is positive)."""
-    A = (laplacian.mass_matrix(V, F) - 1e-4 * laplacian.cotan_laplacian(V, F)).tocsr()
-    assert A.diagonal().min() > 0.0
-    return A
 
 
 def path(n):
@@ -59,10 +53,6 @@ SMALL = {
     "random": lambda: random_pattern(200, 0.02, seed=7),
     "icosphere2": lambda: mesh_matrix(*meshgen.icosphere(2)),
 }
-
-
-def is_permutation(order, n):
-    return order.dtype == np.int64 and order.shape == (n,) and np.array_equal(np.sort(order), np.arange(n))
 
 
 def test_empty_matrix():

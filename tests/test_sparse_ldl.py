@@ -11,25 +11,17 @@ from scipy.sparse.csgraph import reverse_cuthill_mckee
 from geomlab import data, meshgen
 from geomlab.accel import numba_available
 from geomlab.geodesics.heat import HeatSolver
-from geomlab.laplacian import cotan_laplacian, mass_matrix
+from geomlab.laplacian import cotan_laplacian
 from geomlab.linalg import SPDSolver, cholesky_analysis, spd_solvers
 from geomlab.sparse_ldl import NotPositiveDefinite, SymbolicLDL, ldl_factorize, nested_dissection
+from sparse_support import is_permutation, mesh_matrix
 
 needs_numba = pytest.mark.skipif(not numba_available(), reason="numba not installed")
-
-
-def heat_matrix(V, F, t=1e-3):
-    """M - t L (L the cotangent Laplacian, negative semidefinite): SPD with the mesh's pattern."""
-    return (mass_matrix(V, F) - t * cotan_laplacian(V, F)).tocsr()
 
 
 def permuted(A, seed=0):
     p = np.random.default_rng(seed).permutation(A.shape[0])
     return A[p][:, p].tocsr()
-
-
-def is_permutation(order, n):
-    return order.dtype == np.int64 and order.shape == (n,) and np.array_equal(np.sort(order), np.arange(n))
 
 
 @pytest.mark.parametrize("method", ["python", pytest.param("compiled", marks=needs_numba)])
@@ -42,7 +34,7 @@ def test_orders_are_permutations(method):
         "two components": sp.block_diag([sp.diags([1.0, 4.0, 1.0], [-1, 0, 1], shape=(15, 15))] * 2, format="csr"),
         "star": sp.csr_matrix(np.eye(25) + np.pad(np.ones((1, 24)), ((0, 24), (1, 0)))
                               + np.pad(np.ones((24, 1)), ((1, 0), (0, 24)))),
-        "mesh": heat_matrix(*meshgen.icosphere(2)),
+        "mesh": mesh_matrix(*meshgen.icosphere(2), 1e-3),
     }
     for name, A in cases.items():
         order = nested_dissection(A, method=method)
@@ -58,7 +50,7 @@ def test_a_path_is_split_in_the_middle():
 
 @needs_numba
 def test_nested_dissection_reduces_fill_on_a_shuffled_mesh():
-    A = permuted(heat_matrix(*meshgen.icosphere(4)))            # 2562 vertices in random order
+    A = permuted(mesh_matrix(*meshgen.icosphere(4), 1e-3))            # 2562 vertices in random order
     natural = SymbolicLDL(A, order=np.arange(A.shape[0]))
     rcm = SymbolicLDL(A, order=reverse_cuthill_mckee(A, symmetric_mode=True).astype(np.int64))
     nd = SymbolicLDL(A)
@@ -70,7 +62,7 @@ def test_nested_dissection_reduces_fill_on_a_shuffled_mesh():
 
 @pytest.mark.parametrize("method", ["python", pytest.param("compiled", marks=needs_numba)])
 def test_factor_is_the_cholesky_factor(method):
-    A = permuted(heat_matrix(*meshgen.icosphere(1)), seed=3)    # 42 x 42
+    A = permuted(mesh_matrix(*meshgen.icosphere(1), 1e-3), seed=3)    # 42 x 42
     S = SymbolicLDL(A, method=method)
     f = ldl_factorize(A, S)
     P = A.toarray()[S.order][:, S.order]
@@ -86,7 +78,7 @@ def test_factor_is_the_cholesky_factor(method):
 
 @needs_numba
 def test_python_and_compiled_agree_bit_for_bit():
-    A = heat_matrix(*data.load("bumpy_sphere"))
+    A = mesh_matrix(*data.load("bumpy_sphere"), 1e-3)
     Sp, Sc = SymbolicLDL(A, method="python"), SymbolicLDL(A, method="compiled")
     assert np.array_equal(Sp.order, Sc.order) and Sp.nnz_L == Sc.nnz_L
     fp, fc = ldl_factorize(A, Sp), ldl_factorize(A, Sc)
@@ -98,7 +90,7 @@ def test_python_and_compiled_agree_bit_for_bit():
 @needs_numba
 @pytest.mark.parametrize("name", ["scan", "genus2", "disk"])
 def test_solves_have_a_small_residual(name):
-    A = heat_matrix(*data.load(name))
+    A = mesh_matrix(*data.load(name), 1e-3)
     f = ldl_factorize(A)
     B = np.random.default_rng(2).standard_normal((A.shape[0], 3))
     X = f.solve(B)
@@ -123,7 +115,7 @@ def test_indefinite_and_singular_matrices_are_refused(method):
 
 
 def test_bad_arguments():
-    A = heat_matrix(*meshgen.icosphere(1))
+    A = mesh_matrix(*meshgen.icosphere(1), 1e-3)
     with pytest.raises(ValueError, match="method"):
         nested_dissection(A, method="bogus")
     with pytest.raises(ValueError, match="square"):
@@ -140,7 +132,7 @@ def test_bad_arguments():
 @needs_numba
 def test_spd_solver_reuses_an_analysis():
     V, F = data.load("genus2")
-    A1, A2 = heat_matrix(V, F, 1e-3), heat_matrix(V, F, 1e-1)          # one pattern
+    A1, A2 = mesh_matrix(V, F, 1e-3), mesh_matrix(V, F, 1e-1)          # one pattern
     s1 = SPDSolver(A1)
     s2 = SPDSolver(A2, analysis=s1.analysis)
     assert s1.backend == s2.backend == "ldl" and s2.analysis is s1.analysis
@@ -154,7 +146,7 @@ def test_spd_solver_reuses_an_analysis():
 @needs_numba
 def test_submatrix_keeps_the_order_and_solves_the_block():
     V, F = data.load("disk")
-    A = heat_matrix(V, F)
+    A = mesh_matrix(V, F, 1e-3)
     S = SymbolicLDL(A)
     keep = np.flatnonzero(np.random.default_rng(5).random(A.shape[0]) < 0.7)
     Aii = A[keep][:, keep]
@@ -183,7 +175,7 @@ def test_heat_method_shares_one_analysis():
 @needs_numba
 def test_spd_solvers_side_by_side_equal_one_after_the_other():
     V, F = data.load("genus2")
-    mats = [heat_matrix(V, F, t) for t in (1e-4, 1e-3, 1e-2)]
+    mats = [mesh_matrix(V, F, t) for t in (1e-4, 1e-3, 1e-2)]
     shared = cholesky_analysis(mats[0])
     together = spd_solvers(mats, analyses=[shared] * 3, threads=3)
     alone = spd_solvers(mats, analyses=[shared] * 3, threads=1)
@@ -201,7 +193,7 @@ def test_spd_solvers_work_in_a_forked_child():
     import multiprocessing as mp
     if "fork" not in mp.get_all_start_methods():
         pytest.skip("no fork on this platform")
-    mats = [heat_matrix(*meshgen.icosphere(2), t) for t in (1e-3, 1e-2)]
+    mats = [mesh_matrix(*meshgen.icosphere(2), t) for t in (1e-3, 1e-2)]
     spd_solvers(mats, threads=2)                                  # the parent's pool exists
     ctx = mp.get_context("fork")
     with ctx.Pool(1) as pool:
