@@ -203,11 +203,16 @@ def test_one_mesh_topology_for_the_solvers_tracing_and_chapter_16():
     assert Tn.count.max() == 3 and np.all(Tn.edge_faces[Tn.count == 3] >= 0)
 
 
+@pytest.mark.parametrize("sort", ["packed keys", "stable argsort"])
 @pytest.mark.parametrize("mesh", ["disk", "nonmanifold", "shuffled torus"])
-def test_edge_incidence_against_a_plain_construction(mesh):
+def test_edge_incidence_against_a_plain_construction(mesh, sort, monkeypatch):
     """Edges, face-edge table, counts and the faces of each edge (increasing) against a dictionary
-    built face by face; a fin (3 faces on an edge), a boundary and shuffled faces included."""
+    built face by face; a fin (3 faces on an edge), a boundary and shuffled faces included; both
+    sorts (packed ``key * 3m + half-edge`` values, the stable argsort beyond int64)."""
+    from geomlab.geodesics import _support
     from geomlab.geodesics._support import edge_incidence
+    if sort == "stable argsort":
+        monkeypatch.setattr(_support, "_UNIQUE_KEY_LIMIT", 0.0)
     if mesh == "disk":
         V, F = disk(3, 8)
     elif mesh == "nonmanifold":
@@ -231,3 +236,36 @@ def test_edge_incidence_against_a_plain_construction(mesh):
             a, b = tri[(i + 1) % 3], tri[(i + 2) % 3]
             assert tuple(E[FE[f, i]]) == (min(a, b), max(a, b))
     assert (mesh != "nonmanifold") or count.max() > 2
+
+
+def test_topology_arrays_against_plain_constructions():
+    """Components, first face and corner of each vertex, mean edge length and the lazily built
+    edge faces / face neighbours, against direct constructions, on two components (one shuffled,
+    with boundary) and an unreferenced vertex."""
+    import scipy.sparse as sp
+    from scipy.sparse.csgraph import connected_components
+    V1, F1 = disk(3, 8)
+    V2, F2 = torus(8, 6)
+    F2 = F2[np.random.default_rng(2).permutation(len(F2))]
+    V = np.r_[V2, [[5.0, 5.0, 5.0]], V1 + 3.0]
+    F = np.r_[F2, F1 + len(V2) + 1].astype(np.int64)
+    n = len(V)
+    T = MeshTopology(F, n, manifold=False, V=V)
+    E = np.unique(np.sort(np.r_[F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]], axis=1), axis=0)
+    A = sp.coo_matrix((np.ones(2 * len(E)), (np.r_[E[:, 0], E[:, 1]], np.r_[E[:, 1], E[:, 0]])), shape=(n, n))
+    np.testing.assert_array_equal(T.labels, connected_components(A, directed=False)[1])
+    assert T.labels.max() == 2                                          # torus, lone vertex, disk
+    for v in range(n):
+        f, c = np.nonzero(F == v)
+        want = (f[0], c[0]) if len(f) else (-1, 0)                     # f is sorted (row-major)
+        assert (T.vertex_face[v], T.vertex_corner[v]) == want
+    assert T.h == pytest.approx(np.linalg.norm(V[E[:, 1]] - V[E[:, 0]], axis=1).mean(), rel=1e-15)
+    assert "neighbors" not in vars(T) and "edge_faces" not in vars(T)  # built on first use
+    for e, (a, b) in enumerate(T.edges):
+        on = np.flatnonzero(((F == a) | (F == b)).sum(axis=1) == 2)
+        assert T.edge_faces[e].tolist() == (on.tolist() + [-1])[:2]
+    for f in range(len(F)):
+        for i in range(3):
+            a, b = F[f, (i + 1) % 3], F[f, (i + 2) % 3]
+            on = [g for g in np.flatnonzero(((F == a) | (F == b)).sum(axis=1) == 2) if g != f]
+            assert T.neighbors[f, i] == (on[0] if on else -1)

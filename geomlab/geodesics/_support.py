@@ -22,6 +22,9 @@ from ..meshpoint import MeshPoint
 
 __all__ = ["MeshTopology", "prepare_mesh", "edge_incidence", "face_pairs"]
 
+#: :func:`edge_incidence` sorts packed ``key * 3m + half-edge`` values below this bound (int64 range).
+_UNIQUE_KEY_LIMIT = 2.0 ** 62
+
 
 def edge_incidence(F, n):
     """Undirected edges of a mesh and the faces on them, for any triangle mesh.
@@ -36,9 +39,15 @@ def edge_incidence(F, n):
     b = np.roll(F, -2, axis=1).ravel()
     keys = np.minimum(a, b) * n + np.maximum(a, b)
     # one stable sort gives the unique keys, their counts, the inverse and the faces of each
-    # edge in increasing order (what np.unique + a second argsort of the inverse gave)
-    order = np.argsort(keys, kind="stable")
-    sk = keys[order]
+    # edge in increasing order (what np.unique + a second argsort of the inverse gave); while
+    # it fits in int64, sorting key * 3m + half-edge (distinct values, so any sort is stable)
+    # is that sort, and a plain np.sort is about twice as fast as a stable argsort
+    if float(n) * n * max(3 * m, 1) < _UNIQUE_KEY_LIMIT:
+        packed = np.sort(keys * (3 * m) + np.arange(3 * m))
+        sk, order = np.divmod(packed, 3 * m)
+    else:
+        order = np.argsort(keys, kind="stable")
+        sk = keys[order]
     new = np.empty(sk.size, dtype=bool)
     new[:1] = True
     np.not_equal(sk[1:], sk[:-1], out=new[1:])
@@ -157,25 +166,21 @@ class MeshTopology:
         self.F, self.n, self.m = F, n, m
         E, FE, count, faces, start = edge_incidence(F, n)
         self.edges, self.face_edges, self.count = E, FE, count
-        EF = np.full((E.shape[0], 2), -1, dtype=np.int64)
-        EF[:, 0] = faces[start]
-        two = count >= 2
-        EF[two, 1] = faces[start[two] + 1]
-        self.edge_faces = EF
-        # the face across the edge opposite each corner: the other of the edge's (first) two faces
-        other = np.where(EF[FE, 0] == np.arange(m)[:, None], EF[FE, 1], EF[FE, 0])
-        self.neighbors = other
+        self._edge_face_lists = faces, start                # for edge_faces, built on first use
         bnd = np.zeros(n, dtype=bool)
         bnd[E[count == 1].ravel()] = True
         self.boundary = bnd
-        vf = np.full(n, -1, dtype=np.int64)
-        vc = np.zeros(n, dtype=np.int64)
-        corners = np.arange(3 * m)[::-1]
-        vf[F.ravel()[corners]] = corners // 3          # reversed so the first face wins
-        vc[F.ravel()[corners]] = corners % 3
-        self.vertex_face, self.vertex_corner = vf, vc
-        self.h = None if V is None else \
-            float(np.linalg.norm(V[E[:, 1]] - V[E[:, 0]], axis=1).mean()) if len(E) else 0.0
+        first = np.full(n, -3, dtype=np.int64)             # -3: divmod gives face -1, corner 0
+        first[F.ravel()[::-1]] = np.arange(3 * m - 1, -1, -1)   # reversed so the first corner wins
+        self.vertex_face, self.vertex_corner = np.divmod(first, 3)
+        if V is None:
+            self.h = None
+        elif len(E):                                         # |V[j] - V[i]|, coordinate by coordinate
+            Vt = np.ascontiguousarray(V.T)
+            d = Vt[:, E[:, 1]] - Vt[:, E[:, 0]]
+            self.h = float(np.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).mean())
+        else:
+            self.h = 0.0
         self._fans = {}
 
     # the solvers' short names
@@ -185,11 +190,31 @@ class MeshTopology:
     boundary_vertex = property(lambda self: self.boundary, doc="``boundary``")
 
     @cached_property
+    def edge_faces(self) -> np.ndarray:
+        """The (first two) faces (e, 2) of each edge in increasing order, ``-1`` for none (on first use)."""
+        faces, start = self._edge_face_lists
+        EF = np.full((self.edges.shape[0], 2), -1, dtype=np.int64)
+        EF[:, 0] = faces[start]
+        two = self.count >= 2
+        EF[two, 1] = faces[start[two] + 1]
+        return EF
+
+    @cached_property
+    def neighbors(self) -> np.ndarray:
+        """The face (m, 3) across the edge opposite each corner, ``-1`` at a boundary edge (on first use)."""
+        EF, FE = self.edge_faces, self.face_edges
+        # the other of the edge's (first) two faces
+        return np.where(EF[FE, 0] == np.arange(self.m)[:, None], EF[FE, 1], EF[FE, 0])
+
+    @cached_property
     def labels(self) -> np.ndarray:
         """Connected component (n,) of each vertex through the edges (scipy's numbering)."""
         E, n = self.edges, self.n
-        A = sp.coo_matrix((np.ones(2 * len(E)), (np.r_[E[:, 0], E[:, 1]], np.r_[E[:, 1], E[:, 0]])),
-                          shape=(n, n))
+        # the edges (sorted, i < j) are the upper triangle of the adjacency matrix in CSR order;
+        # an undirected search needs no more (scipy adds the transpose)
+        ptr = np.zeros(n + 1, dtype=np.int64)
+        np.cumsum(np.bincount(E[:, 0], minlength=n), out=ptr[1:])
+        A = sp.csr_matrix((np.ones(len(E)), E[:, 1], ptr), shape=(n, n))
         return connected_components(A, directed=False)[1]
 
     @cached_property
