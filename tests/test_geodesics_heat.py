@@ -179,3 +179,64 @@ def test_fused_gradient_divergence_kernel_matches_the_numpy_steps():
     got = _unit_gradient_divergence(u, h._Fg, h._G, h._A, h.n)       # interpreted
     # same sums in another order: rounding of a few terms of size |A_f G X| ~ max|ref|
     assert np.abs(got - ref).max() <= 1e-13 * np.abs(ref).max()
+
+
+def _grid_with_extras():
+    """A flat grid (its diagonals see two right angles: cotangent weights exactly 0), a second
+    component (a sphere) and one unreferenced vertex: every special case of the matrix set-up."""
+    n = 7
+    g = np.linspace(0.0, 1.0, n)
+    X, Y = np.meshgrid(g, g)
+    Vg = np.c_[X.ravel(), Y.ravel(), np.zeros(n * n)]
+    i, j = np.meshgrid(np.arange(n - 1), np.arange(n - 1), indexing="ij")
+    a = (i * n + j).ravel()
+    Fg = np.r_[np.c_[a, a + 1, a + n + 1], np.c_[a, a + n + 1, a + n]]
+    Vs, Fs = icosphere(1)
+    V = np.r_[Vg, Vs + [3.0, 0.0, 0.0], [[9.0, 9.0, 9.0]]]
+    return V, np.r_[Fg, Fs + len(Vg)].astype(np.int64)
+
+
+@pytest.mark.parametrize("laplacian", ["cotan", "intrinsic_delaunay"])
+def test_factorized_matrices_equal_the_scipy_sums_entry_for_entry(laplacian):
+    # HeatSolver forms -L + eps M, M - t L and the interior block of M - t L from the data of L;
+    # the same floating-point operations as scipy's sums and fancy indexing, so the same bits
+    import scipy.sparse as sp
+    V, F = _grid_with_extras()
+    H = HeatSolver(V, F, laplacian=laplacian)
+    L, M = H._Lw, sp.diags(H._Mi, format="csr")
+    # the intrinsic Laplacian stores no diagonal entry for the unreferenced vertex: scipy's sum
+    assert (H._Lw_diagonal is None) == (laplacian == "intrinsic_delaunay")
+    if laplacian == "cotan":
+        assert np.array_equal(L.toarray(), cotan_laplacian(V, F).toarray())
+        assert np.count_nonzero(L.data == 0) > 10            # zero weights, an empty row: dropped below
+    pad = sp.diags((np.bincount(F.ravel(), minlength=len(V)) == 0).astype(float))
+    inner = np.flatnonzero(~H._boundary_vertices)
+    A = (M - H.t * L + pad).tocsr()
+    expected = {"poisson": (-L + H._eps * M + pad).tocsr(), "neumann": A, "dirichlet": A[inner][:, inner]}
+    for name, solver in [("poisson", H._poisson), ("neumann", H._heat_n), ("dirichlet", H._heat_d)]:
+        got, ref = solver.A, expected[name]
+        ref.sort_indices()
+        for part in ("indptr", "indices", "data"):
+            assert np.array_equal(getattr(got, part), getattr(ref, part)), (name, part)
+    assert H._heat_d.A.shape == (len(inner),) * 2 and 0 < len(inner) < len(V)
+
+
+def test_hat_gradients_equal_the_cross_product_formula_bit_for_bit():
+    # _triangle_geometry.hat_gradients_and_areas evaluates np.cross and np.linalg.norm term by
+    # term in another memory layout: the same products and sums, so the same bits (a zero-area
+    # face included, whose gradients are 0)
+    from geomlab import data
+    from geomlab._triangle_geometry import hat_gradients_and_areas
+    V, F = data.load("bumpy_sphere")[:2]
+    V = np.r_[V, [V[F[0, 0]] + 0.5 * (V[F[0, 1]] - V[F[0, 0]])]]
+    F = np.r_[F, [[F[0, 0], F[0, 1], len(V) - 1]]]              # degenerate: on the edge of face 0
+    P = V[F]
+    E = np.roll(P, -2, axis=1) - np.roll(P, -1, axis=1)
+    C = np.cross(P[:, 1] - P[:, 0], P[:, 2] - P[:, 0])
+    dbl = np.linalg.norm(C, axis=1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        s = np.where(dbl > 0, 1.0 / (dbl * dbl), 0.0)
+    G, A = hat_gradients_and_areas(V, F)
+    assert np.array_equal(G, np.cross(C[:, None, :], E) * s[:, None, None]) and np.array_equal(A, 0.5 * dbl)
+    assert G.flags.c_contiguous and G.shape == (len(F), 3, 3)
+    assert A[-1] < 1e-12 * A.max()                              # the degenerate face was built

@@ -123,31 +123,47 @@ class HeatSolver:
             self._Fg = T.F                                   # faces of steps 2 and 3
             self._G, self._A = T.hat_gradients()
             self._Lw = T.laplacian()
-            self._M = T.mass_matrix(kind="barycentric")
+            self._Mi = T.mass_matrix(kind="barycentric").diagonal()      # lumped: diagonal
         else:                     # (V, F) checked once by prepare_mesh: the unchecked per-face helpers
             self._Fg = F
             self._G, self._A = _hat_gradients(V, F)
             FT, sq, dbl, cot, dot = face_geometry(V, F)
             self._Lw = symmetric_from_faces(FT, 0.5 * cot, self.n)            # = cotan_laplacian(V, F)
-            self._M = sp.diags(vertex_mass(FT, sq, dbl, cot, dot, self.n, "barycentric"), format="csr")
+            self._Mi = vertex_mass(FT, sq, dbl, cot, dot, self.n, "barycentric")
         self._labels = topo.labels
         self._boundary_vertices = topo.boundary_vertex
-        Mi = self._M.diagonal()
-        lam = float(np.mean(-self._Lw.diagonal()) / max(np.mean(Mi), 1e-300))
+        self._Lw_diagonal = _diagonal_positions(self._Lw)
+        Ld = self._Lw.diagonal() if self._Lw_diagonal is None else self._Lw.data[self._Lw_diagonal]
+        lam = float(np.mean(-Ld) / max(np.mean(self._Mi), 1e-300))
         self._eps = 1e-10 * lam
         # unreferenced vertices have empty rows: a unit diagonal decouples them (distance inf)
         self._unreferenced = np.bincount(F.ravel(), minlength=self.n) == 0
-        self._pad = sp.diags(self._unreferenced.astype(float))
-        P = (-self._Lw + self._eps * self._M + self._pad).tocsr()
+        self._pad = self._unreferenced.astype(float)
+        P = self._scaled_laplacian_plus_diagonal(-1.0, self._eps * self._Mi + self._pad)    # -L + eps M
         # M - tL_w and -L_w + eps M have one pattern: one ordering and symbolic analysis for both,
         # and the interior block keeps that order (geomlab.sparse_ldl)
         self._analysis = cholesky_analysis(P)
         self._poisson = None
         self._set_heat_solvers(poisson=P)
 
+    def _scaled_laplacian_plus_diagonal(self, a, D):
+        r"""``a L_w + diag(D)`` as a canonical CSR matrix: the entries of scipy's
+        ``a * L_w + sp.diags(D)`` (exact zeros dropped), bit for bit.
+
+        When ``L_w`` stores its whole diagonal (the cotangent Laplacian does), only its data
+        array is scaled and shifted, in place of two or three scipy sums (each re-merging the
+        patterns).
+        """
+        L, dpos = self._Lw, self._Lw_diagonal
+        if dpos is None:
+            return (a * L + sp.diags(D)).tocsr()
+        data = a * L.data
+        data[dpos] += D
+        return _csr_drop_zeros(data, L.indices, L.indptr)
+
     # heat factorisation(s) depend on t only
     def _set_heat_solvers(self, poisson=None):
-        A = (self._M - self.t * self._Lw + self._pad).tocsr()
+        A = self._scaled_laplacian_plus_diagonal(-self.t, self._Mi + self._pad)                  # M - t L
         bnd = self._boundary_vertices
         use_n = self.boundary in ("average", "neumann") or not bnd.any()
         use_d = self.boundary in ("average", "dirichlet") and bnd.any()
@@ -162,7 +178,7 @@ class HeatSolver:
         if use_d:
             self._interior = np.flatnonzero(~bnd)
             if len(self._interior):
-                Aii = A[self._interior][:, self._interior]
+                Aii = _principal_submatrix(A, ~bnd)
                 jobs["dirichlet"] = (Aii, None if shared is None else shared.submatrix(self._interior, Aii))
         built = dict(zip(jobs, spd_solvers([m for m, _ in jobs.values()], analyses=[a for _, a in jobs.values()])))
         if "poisson" in built:
@@ -238,6 +254,44 @@ class HeatSolver:
             mask = self._labels == c
             out[mask] = phi[mask] - at_src[lab_src == c].min()
         return out
+
+
+def _diagonal_positions(A):
+    """Positions (n,) of the diagonal entries in the data of the canonical CSR matrix ``A``, or
+    None when some diagonal entry is not stored."""
+    n = A.shape[0]
+    rows = np.repeat(np.arange(n, dtype=A.indices.dtype), np.diff(A.indptr))
+    pos = np.flatnonzero(A.indices == rows)
+    return pos if len(pos) == n else None
+
+
+def _csr_drop_zeros(data, indices, indptr):
+    """The CSR matrix of these arrays (sorted, no duplicates) without its entries equal to 0."""
+    n = len(indptr) - 1
+    keep = data != 0
+    if not keep.all():
+        rows = np.repeat(np.arange(n), np.diff(indptr))
+        ptr = np.zeros(n + 1, dtype=indptr.dtype)
+        np.cumsum(np.bincount(rows[keep], minlength=n), out=ptr[1:])
+        data, indices, indptr = data[keep], indices[keep], ptr
+    out = sp.csr_matrix((data, indices.copy(), indptr.copy()), shape=(n, n))
+    out.has_canonical_format = True                       # sorted, no duplicates: as given
+    return out
+
+
+def _principal_submatrix(A, keep):
+    """``A[rows][:, rows]`` for the rows where the mask ``keep`` (n,) is true, of a canonical CSR ``A``,
+    in one pass over its entries (as scipy's two fancy indexings, entry for entry)."""
+    n, k = A.shape[0], int(np.count_nonzero(keep))
+    new = np.full(n, -1, dtype=A.indices.dtype)
+    new[keep] = np.arange(k, dtype=A.indices.dtype)
+    rows = np.repeat(np.arange(n), np.diff(A.indptr))
+    sel = keep[rows] & keep[A.indices]
+    ptr = np.zeros(k + 1, dtype=A.indptr.dtype)
+    np.cumsum(np.bincount(new[rows[sel]], minlength=k), out=ptr[1:])
+    out = sp.csr_matrix((A.data[sel], new[A.indices[sel]], ptr), shape=(k, k))
+    out.has_canonical_format = True                       # an order-preserving relabelling of a canonical A
+    return out
 
 
 def _unit_gradient_divergence(u, F, G, A, n):
