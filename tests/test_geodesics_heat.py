@@ -240,3 +240,24 @@ def test_hat_gradients_equal_the_cross_product_formula_bit_for_bit():
     assert np.array_equal(G, np.cross(C[:, None, :], E) * s[:, None, None]) and np.array_equal(A, 0.5 * dbl)
     assert G.flags.c_contiguous and G.shape == (len(F), 3, 3)
     assert A[-1] < 1e-12 * A.max()                              # the degenerate face was built
+
+
+def test_principal_submatrix_equals_scipy_fancy_indexing():
+    # the Dirichlet block's one-pass extraction, on random symmetric patterns with empty rows,
+    # no row kept and every row kept
+    import scipy.sparse as sp
+    from geomlab.geodesics.heat import _principal_submatrix
+    rng = np.random.default_rng(3)
+    for trial in range(100):
+        n = int(rng.integers(1, 25))
+        R = sp.random(n, n, density=rng.uniform(0.0, 0.4), random_state=trial, format="csr")
+        R = (R + R.T).tocsr()
+        R.sort_indices()
+        keep = rng.random(n) < [0.0, 1.0, 0.5][trial % 3]
+        rows = np.flatnonzero(keep)
+        ref = R[rows][:, rows]
+        ref.sort_indices()
+        got = _principal_submatrix(R, keep)
+        assert got.shape == ref.shape == (len(rows), len(rows))
+        for part in ("indptr", "indices", "data"):
+            assert np.array_equal(getattr(got, part), getattr(ref, part)), (trial, part)

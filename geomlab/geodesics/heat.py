@@ -285,11 +285,12 @@ def _principal_submatrix(A, keep):
     n, k = A.shape[0], int(np.count_nonzero(keep))
     new = np.full(n, -1, dtype=A.indices.dtype)
     new[keep] = np.arange(k, dtype=A.indices.dtype)
-    rows = np.repeat(np.arange(n), np.diff(A.indptr))
-    sel = keep[rows] & keep[A.indices]
-    ptr = np.zeros(k + 1, dtype=A.indptr.dtype)
-    np.cumsum(np.bincount(new[rows[sel]], minlength=k), out=ptr[1:])
-    out = sp.csr_matrix((A.data[sel], new[A.indices[sel]], ptr), shape=(k, k))
+    col = new[A.indices]                                  # -1: a dropped column
+    sel = np.repeat(keep, np.diff(A.indptr)) & (col >= 0)
+    # entries kept before each kept row starts (dropped rows keep none), and in all
+    before = np.concatenate([[0], np.cumsum(sel, dtype=A.indptr.dtype)])
+    ptr = before[np.append(A.indptr[:-1][keep], A.nnz)]
+    out = sp.csr_matrix((A.data[sel], col[sel], ptr), shape=(k, k))
     out.has_canonical_format = True                       # an order-preserving relabelling of a canonical A
     return out
 
