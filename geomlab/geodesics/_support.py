@@ -113,7 +113,8 @@ class MeshTopology:
     count : (e,) int64
         Faces per edge.
     edge_faces : (e, 2) int64
-        The (first two) faces of each edge in increasing order; ``-1`` for none.
+        The (first two) faces of each edge in increasing order; ``-1`` for none (computed on
+        first use, like ``neighbors``: the heat method reads neither).
     neighbors : (m, 3) int64
         ``neighbors[f, i]`` is the face across the edge opposite corner ``i``
         (``-1`` at a boundary edge).
