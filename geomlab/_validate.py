@@ -122,7 +122,8 @@ def as_points(P, *, name: str = "P", dim: int | None = None, min_count: int = 1,
     A = np.ascontiguousarray(A, dtype=np.float64)
     if A.size:
         lo, hi = A.min(axis=0), A.max(axis=0)
-        if not (np.all(np.isfinite(lo)) and np.all(np.isfinite(hi))):
+        # a NaN or inf reaches lo or hi (the sum alone may also overflow: then look at A itself)
+        if not np.isfinite(lo.sum() + hi.sum()) and not np.isfinite(A).all():
             bad = np.argwhere(~np.isfinite(A))[0]
             raise ValueError(f"{name}: contains NaN or inf (first at row {bad[0]}, column {bad[1]}); "
                              "expected finite coordinates")

@@ -1,13 +1,14 @@
 """Sparse linear solvers shared by smoothing, fairing, parametrization, deformation and the heat method.
 
-One class, :class:`SPDSolver`, keeps the factorization of a symmetric positive
-definite matrix so that repeated solves (slider events, several sources) cost
+One class, :class:`SPDSolver`, keeps the factorization of a symmetric (or complex
+Hermitian) positive definite matrix so that repeated solves (slider events, several sources) cost
 two triangular solves.
 
 What the solver checks (so that a wrong system fails loudly instead of
 returning a wrong answer):
 
-* ``A``: a real square sparse/dense matrix with finite entries, symmetric
+* ``A``: a real (or complex) square sparse/dense matrix with finite entries, symmetric
+  (Hermitian, ``A = A^H``, when complex)
   within the relative tolerance ``symmetry_rtol`` (``max|A - A^T| <=
   symmetry_rtol * max|A|``, default ``1e-10``: exact assembly and products such
   as ``L^T M^{-1} L`` pass, a transposed or one-sided modification does not),
@@ -28,7 +29,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from ._validate import as_choice, as_nonnegative_int, as_positive
-from .accel import numba_available
+from .accel import compiled, numba_available
 from .sparse_ldl import NotPositiveDefinite, SymbolicLDL, canonical_csr, ldl_factorize
 
 __all__ = ["SPDSolver", "cholesky_analysis", "spd_solvers"]
@@ -48,6 +49,10 @@ class SPDSolver:
     Parameters
     ----------
     A : (n, n) sparse matrix or array_like, symmetric positive definite
+        Or complex Hermitian positive definite (``A = A^H``; then every ``A_ij - A_ji`` below
+        reads ``A_ij - conj(A_ji)``, and right-hand sides may be complex): the real
+        :math:`2n \times 2n` form ``[[Re A, -Im A], [Im A, Re A]]`` of such a system (the conformal
+        energy of :func:`geomlab.parametrization.lscm`) costs about twice as much to factorize.
     method : {"cholesky", "cg"}
     rtol : float, relative residual of the CG iteration
     maxiter : int, CG iterations before falling back to the factorization
@@ -68,7 +73,7 @@ class SPDSolver:
     Raises
     ------
     ValueError
-        ``A`` not real, not square, not finite, not symmetric (the message gives
+        ``A`` not real or complex, not square, not finite, not symmetric (the message gives
         the largest ``|A_ij - A_ji|``), with a non-positive diagonal entry, or not
         positive definite (the factorization fails, or CG meets ``p^T A p <= 0``);
         in :meth:`solve`: ``B`` / ``x0`` of the wrong size or not finite.
@@ -95,9 +100,10 @@ class SPDSolver:
             A = np.asarray(A)
             if A.ndim != 2:
                 raise ValueError(f"A: expected a square matrix, got an array of shape {A.shape}")
-        if A.dtype.kind not in "iuf":
-            raise ValueError(f"A: expected a real matrix, got dtype {A.dtype}")
+        if A.dtype.kind not in "iufc":
+            raise ValueError(f"A: expected a real or complex matrix, got dtype {A.dtype}")
         self.A = canonical_csr(A)                        # sorted indices, duplicates summed: one pattern per matrix
+        self._complex = np.iscomplexobj(self.A.data)
         n = self.A.shape[0]
         if not np.all(np.isfinite(self.A.data)):
             raise ValueError("A: contains NaN or inf entries; expected a finite matrix")
@@ -115,7 +121,7 @@ class SPDSolver:
         amax = float(np.abs(self.A.data).max()) if self.A.nnz else 0.0
         if not self._symmetric_fast(symmetry_rtol * amax):
             self._check_symmetry(amax, symmetry_rtol)
-        d = self.A.diagonal()
+        d = self.A.diagonal().real                       # (Hermitian: the imaginary parts were checked)
         if not np.all(d > 0):
             i = int(np.flatnonzero(~(d > 0))[0])
             raise ValueError(f"A: diagonal entry A[{i}, {i}] = {d[i]:.3g} is not positive, so the {n}x{n} matrix "
@@ -134,18 +140,23 @@ class SPDSolver:
         A = self.A
         if not A.has_canonical_format:
             return False
+        if numba_available():                             # the same test without building A^T
+            symmetric, defect = compiled(_hermitian_defect)(A.shape[0], A.indptr, A.indices, A.data)
+            return bool(symmetric) and defect <= tol
         AT = A.T.tocsr()                                   # canonical: sorted indices, no duplicates
         if not (np.array_equal(AT.indptr, A.indptr) and np.array_equal(AT.indices, A.indices)):
             return False
-        return not A.nnz or float(np.abs(A.data - AT.data).max()) <= tol
+        return not A.nnz or float(np.abs(A.data - AT.data.conj()).max()) <= tol
 
     def _check_symmetry(self, amax, symmetry_rtol):
-        asym = abs(self.A - self.A.T).tocoo()
+        asym = abs(self.A - self.A.T.conj()).tocoo()
         if asym.nnz:
             k = int(np.argmax(asym.data))
             worst = float(asym.data[k])
             if worst > symmetry_rtol * amax:
-                raise ValueError(f"A: not symmetric: max |A_ij - A_ji| = {worst:.3g} at ({asym.row[k]}, {asym.col[k]}), "
+                kind = ("Hermitian: max |A_ij - conj(A_ji)|" if np.iscomplexobj(self.A.data)
+                        else "symmetric: max |A_ij - A_ji|")
+                raise ValueError(f"A: not {kind} = {worst:.3g} at ({asym.row[k]}, {asym.col[k]}), "
                                  f"relative {worst / amax:.3g} > symmetry_rtol {symmetry_rtol:g}; "
                                  "expected a symmetric positive definite matrix")
 
@@ -160,18 +171,15 @@ class SPDSolver:
             except RuntimeError as exc:
                 raise ValueError(f"A: the {n}x{n} matrix is singular ({exc}); {_HINT}") from None
             pivots = lu.U.diagonal()
-            if not np.array_equal(lu.perm_r, lu.perm_c) or not np.all(pivots > 0):
+            if not np.array_equal(lu.perm_r, lu.perm_c) or not np.all(pivots.real > 0):
                 raise ValueError(f"A: the {n}x{n} matrix is not positive definite (a pivot of its LDL^T "
-                                 f"factorization is {pivots.min():.3g}); {_HINT}")
+                                 f"factorization is {pivots.real.min():.3g}); {_HINT}")
             self._chol = lambda B: lu.solve(B)
             self.backend = "scipy-splu"
             return
         try:
             analysis = self._analysis if self._analysis is not None else SymbolicLDL(self.A)
-            if not analysis.matches(self.A):
-                raise ValueError(f"analysis: of another sparsity pattern ({analysis.n}x{analysis.n}) than A "
-                                 f"({n}x{n}, {self.A.nnz} entries); expected the analysis of A's pattern")
-            factor = ldl_factorize(self.A, analysis)
+            factor = ldl_factorize(self.A, analysis)        # (a ValueError for another pattern's analysis)
         except NotPositiveDefinite as exc:
             raise ValueError(f"A: {exc}; {_HINT}") from None
         self.analysis = analysis
@@ -183,12 +191,13 @@ class SPDSolver:
             B = np.asarray(B)
         except Exception as exc:                          # ragged lists
             raise ValueError(f"{name}: could not convert to an array ({exc}); expected ({self.n},) or ({self.n}, k)") from None
-        if B.dtype.kind not in "iuf":
-            raise ValueError(f"{name}: expected a real array of shape ({self.n},) or ({self.n}, k), got dtype {B.dtype}")
+        kinds, what = ("iufc", "a real or complex") if self._complex else ("iuf", "a real")
+        if B.dtype.kind not in kinds:
+            raise ValueError(f"{name}: expected {what} array of shape ({self.n},) or ({self.n}, k), got dtype {B.dtype}")
         if B.ndim not in (1, 2) or B.shape[0] != self.n:
             raise ValueError(f"{name}: expected shape ({self.n},) or ({self.n}, k) for the {self.n}x{self.n} "
                              f"matrix, got shape {B.shape}")
-        B = np.asarray(B, dtype=np.float64)
+        B = np.asarray(B, dtype=np.complex128 if self._complex else np.float64)
         if not np.all(np.isfinite(B)):
             raise ValueError(f"{name}: contains NaN or inf; expected finite values")
         return B
@@ -232,19 +241,19 @@ class SPDSolver:
 
     def _pcg(self, B, X):
         A, dinv = self.A, self._dinv[:, None]
-        X = np.zeros_like(B) if X is None else np.array(X, dtype=np.float64)
+        X = np.zeros_like(B) if X is None else np.array(X, dtype=B.dtype)
         R = B - A @ X
         bn = np.linalg.norm(B, axis=0)
         tol = self.rtol * np.where(bn > 0, bn, 1.0)
         Z = dinv * R
         P = Z.copy()
-        rz = np.einsum("ij,ij->j", R, Z)
+        rz = _columnwise_inner(R, Z)
         for it in range(self.maxiter):
             active = np.linalg.norm(R, axis=0) > tol
             if not np.any(active):
                 return X, True
             AP = A @ P
-            pap = np.einsum("ij,ij->j", P, AP)
+            pap = _columnwise_inner(P, AP)
             bad = active & (pap <= 0) & np.any(P != 0, axis=0)
             if np.any(bad):
                 j = int(np.flatnonzero(bad)[0])
@@ -255,11 +264,54 @@ class SPDSolver:
             X += alpha * P
             R -= alpha * AP
             Z = dinv * R
-            rz_new = np.einsum("ij,ij->j", R, Z)
+            rz_new = _columnwise_inner(R, Z)
             beta = np.divide(rz_new, rz, out=np.zeros_like(rz), where=rz > 0)
             P = Z + beta * P
             rz = rz_new
         return X, bool(np.all(np.linalg.norm(R, axis=0) <= tol))
+
+
+def _hermitian_defect(n, indptr, indices, data):
+    """``(pattern symmetric, max |a_ij - conj(a_ji)|)`` of a canonical CSR matrix, by a binary search
+    of every entry's mirror in its (sorted) row: what ``A - A^H`` of the transposed matrix gives,
+    without building it (a compiled kernel; :meth:`SPDSolver._symmetric_fast` uses ``A.T``
+    without numba, and a test checks that the two agree)."""
+    worst = 0.0
+    upper = 0
+    lower = 0
+    for r in range(n):
+        for q in range(indptr[r], indptr[r + 1]):
+            c = indices[q]
+            if c < r:
+                lower += 1
+                continue
+            if c == r:
+                d = abs(data[q] - data[q].conjugate())
+                if d > worst:
+                    worst = d
+                continue
+            lo = indptr[c]                                # find (c, r) in row c
+            hi = indptr[c + 1]
+            while lo < hi:
+                mid = (lo + hi) // 2
+                if indices[mid] < r:
+                    lo = mid + 1
+                else:
+                    hi = mid
+            if lo == indptr[c + 1] or indices[lo] != r:
+                return False, 0.0
+            upper += 1
+            d = abs(data[q] - data[lo].conjugate())
+            if d > worst:
+                worst = d
+    return upper == lower, worst
+
+
+def _columnwise_inner(X, Y):
+    """``x_j^T y_j`` for every column j; ``Re(x_j^H y_j)`` for complex columns (Hermitian CG)."""
+    if np.iscomplexobj(X):
+        return np.einsum("ij,ij->j", X.conj(), Y).real
+    return np.einsum("ij,ij->j", X, Y)
 
 
 def cholesky_analysis(A):

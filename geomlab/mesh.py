@@ -23,6 +23,7 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components as _cc
 
 from ._validate import as_faces, check_mesh
+from .accel import compiled, numba_available
 
 #: appended to every message refusing a non-manifold mesh
 _REPAIR = "repair it with geomlab.mesh.make_manifold(V, F)"
@@ -56,8 +57,9 @@ def edge_map(F: np.ndarray):
     b = F[:, [1, 2, 0]].ravel()                     # next corner
     lo, hi = np.minimum(a, b), np.maximum(a, b)
     keys = lo * n + hi
-    # np.unique(keys, return_inverse=True) as one argsort + mask (the same arrays; several times faster)
-    order = np.argsort(keys, kind="stable")
+    # np.unique(keys, return_inverse=True) as one argsort + mask (the same arrays; several times
+    # faster); equal keys get one id, so the sort need not be stable (quicksort: 1.6x on the bunny)
+    order = np.argsort(keys)
     ks = keys[order]
     new = np.empty(ks.size, dtype=bool)
     new[:1] = True
@@ -290,33 +292,34 @@ def boundary_loops_from_edge_map(F, E, fe) -> list[np.ndarray]:
     key = parent * n2 + np.arange(n2)                # smallest original vertex, then copy
     succ = np.arange(n2)
     succ[a] = b
-    verts = np.sort(a)                               # = np.unique(a): out-degrees are at most 1 here
-    # label cycles (connected components of the succ graph)
-    G = sp.csr_matrix((np.ones(a.size), (a, b)), shape=(n2, n2))
-    _, lab = _cc(G, directed=True, connection="weak")
-    lab_v = lab[verts]
-    start_key = np.full(n2, n2 * n2, dtype=np.int64)
-    np.minimum.at(start_key, lab_v, key[verts])      # start of each cycle (smallest key)
-    start = start_key % n2
-    start_of = start_key[lab_v]
-    # break each cycle just before its start: predecessor of start points to itself
-    pred = np.arange(n2)
-    pred[b] = a
-    jump = succ.copy()
-    labs = np.sort(lab_v)
-    labs = labs[np.r_[True, labs[1:] != labs[:-1]]]  # np.unique(lab_v) by sort + mask
-    brk = pred[start[labs]]
-    jump[brk] = brk
-    dist = np.zeros(n2, dtype=np.int64)
-    dist[verts] = 1
-    dist[brk] = 0
-    for _ in range(int(np.ceil(np.log2(max(verts.size, 2)))) + 1):
-        dist = dist + dist[jump]
-        jump = jump[jump]
-    order = np.lexsort((-dist[verts], start_of))
-    sv = parent[verts[order]]
-    cuts = np.flatnonzero(np.diff(start_of[order])) + 1
-    return [np.ascontiguousarray(x, dtype=np.int64) for x in np.split(sv, cuts)]
+    starts = a[np.argsort(key[a])]                   # every loop starts at its smallest key
+    walk = compiled(_trace_cycles) if numba_available() else _trace_cycles
+    flat, cuts = walk(succ, starts)
+    return [np.ascontiguousarray(parent[flat[cuts[k]:cuts[k + 1]]]) for k in range(cuts.size - 1)]
+
+
+def _trace_cycles(succ, starts):
+    """The cycles of the permutation ``succ`` through ``starts``, each from its first vertex in
+    ``starts``, in that order: ``flat[cuts[k]:cuts[k + 1]]`` is cycle k.  Plain Python, compiled
+    by :func:`geomlab.accel.compiled` when numba is there (one step per boundary vertex)."""
+    seen = np.zeros(succ.size, dtype=np.bool_)
+    flat = np.empty(starts.size, dtype=np.int64)
+    cuts = np.empty(starts.size + 1, dtype=np.int64)
+    k = 0
+    c = 0
+    for s in starts:
+        if seen[s]:
+            continue
+        cuts[c] = k
+        c += 1
+        v = s
+        while not seen[v] and k < flat.size:
+            seen[v] = True
+            flat[k] = v
+            k += 1
+            v = succ[v]
+    cuts[c] = k
+    return flat[:k], cuts[:c + 1]
 
 
 def _count_boundary_loops(F, E, fe) -> int:
@@ -357,16 +360,13 @@ def _walk_undirected(a, b) -> list[np.ndarray]:
 
 # ----------------------------------------------------------------------------- components
 
-def _face_adjacency(F: np.ndarray, fe: np.ndarray, n_edges: int) -> sp.csr_matrix:
-    """Face-face adjacency through shared edges (all pairs for non-manifold edges)."""
-    m = F.shape[0]
-    face = np.repeat(np.arange(m), 3)
-    order = np.argsort(fe.ravel(), kind="stable")
-    e_sorted = fe.ravel()[order]
-    f_sorted = face[order]
-    same = e_sorted[1:] == e_sorted[:-1]           # consecutive faces of one edge: a chain suffices
-    r, c = f_sorted[:-1][same], f_sorted[1:][same]
-    return sp.csr_matrix((np.ones(r.size), (r, c)), shape=(m, m))
+def _face_edge_graph(fe: np.ndarray, n_edges: int) -> sp.csr_matrix:
+    """The faces and edges as one graph (faces 0..m-1, edge e as node m + e), an arc from every
+    face to its three edges: two faces are in one weak component iff a chain of shared edges joins
+    them (all the faces of a non-manifold edge too).  Built as CSR directly (no sort)."""
+    m = fe.shape[0]
+    indptr = np.concatenate([np.arange(0, 3 * m + 1, 3), np.full(n_edges, 3 * m)])
+    return sp.csr_matrix((np.ones(3 * m), m + fe.ravel(), indptr), shape=(m + n_edges,) * 2)
 
 
 def connected_components(F):
@@ -388,7 +388,7 @@ def connected_components(F):
     Faces that touch only at a vertex are in different components (they are
     connected through a non-manifold vertex, which :func:`nonmanifold_vertices`
     reports).  Uses :func:`scipy.sparse.csgraph.connected_components` on the
-    face adjacency graph.
+    face-edge incidence graph (faces joined through their edges).
 
     Examples
     --------
@@ -403,8 +403,11 @@ def connected_components(F):
 
 def components_from_edge_map(F, fe, n_edges):
     """:func:`connected_components` ``(F)`` from the face edge ids ``fe`` of :func:`edge_map`."""
-    A = _face_adjacency(F, fe, n_edges)
-    c, lab = _cc(A, directed=False)
+    if numba_available():                            # union-find over the faces of every edge
+        c, lab = compiled(_face_components)(np.ascontiguousarray(fe, dtype=np.int64), int(n_edges))
+        return int(c), lab
+    c, lab = _cc(_face_edge_graph(fe, n_edges), directed=True, connection="weak")
+    lab = lab[:fe.shape[0]]                          # the faces' labels (every edge joins a face)
     if c == 1:                                       # one component: every label is 0 (no renumbering)
         return 1, np.zeros(lab.size, dtype=np.int64)
     # renumber in order of first appearance (deterministic, independent of scipy internals)
@@ -413,6 +416,45 @@ def components_from_edge_map(F, fe, n_edges):
     rank[np.argsort(first)] = np.arange(c)
     return int(c), rank[lab].astype(np.int64)
 
+
+
+def _face_components(fe, n_edges):
+    """``(c, labels)`` of :func:`components_from_edge_map` by union-find (the compiled twin of its
+    scipy path, which a test compares with it): faces sharing an edge are joined, and the
+    components are numbered in order of first appearance."""
+    m = fe.shape[0]
+    root = np.arange(m)
+    first = np.full(n_edges, -1, dtype=np.int64)      # the first face met on every edge
+    for f in range(m):
+        for k in range(3):
+            e = fe[f, k]
+            g = first[e]
+            if g < 0:
+                first[e] = f
+                continue
+            a = f                                      # find both roots (path halving), join them
+            while root[a] != a:
+                root[a] = root[root[a]]
+                a = root[a]
+            while root[g] != g:
+                root[g] = root[root[g]]
+                g = root[g]
+            if a < g:
+                root[g] = a
+            elif g < a:
+                root[a] = g
+    rank = np.full(m, -1, dtype=np.int64)
+    labels = np.empty(m, dtype=np.int64)
+    c = 0
+    for f in range(m):
+        r = f
+        while root[r] != r:
+            r = root[r]
+        if rank[r] < 0:
+            rank[r] = c
+            c += 1
+        labels[f] = rank[r]
+    return c, labels
 
 
 def split_components(V, F):

@@ -382,9 +382,10 @@ def symmetric_adjacency(A, *, method: str = "auto"):
     shape = getattr(A, "shape", None)
     if shape is None or len(shape) != 2 or shape[0] != shape[1]:
         raise ValueError(f"A: expected a square (n, n) matrix, got shape {shape}")
-    A = sp.csr_matrix(A)
+    if not isinstance(A, sp.csr_matrix):
+        A = sp.csr_matrix(A)
     graph = _symmetric_adjacency if python else compiled(_symmetric_adjacency)
-    return graph(int(shape[0]), A.indptr.astype(np.int64), A.indices.astype(np.int64))
+    return graph(int(shape[0]), A.indptr.astype(np.int64, copy=False), A.indices.astype(np.int64, copy=False))
 
 
 def minimum_degree(A, *, method: str = "auto") -> np.ndarray:

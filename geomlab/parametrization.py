@@ -17,8 +17,9 @@ Contents (course sections)
   (uniform = Tutte, cotan = harmonic, mean value = Floater 2003),
   :func:`tutte`, :func:`harmonic`.
 * §11.5 free-boundary conformal maps: :func:`conformal_energy_matrix`,
+  its complex form :func:`conformal_energy_hermitian`,
   :func:`conformal_energy`, :func:`lscm` (Lévy et al. 2002, two pinned
-  vertices), :func:`spectral_conformal` (Mullen et al. 2008).
+  vertices; solved as a complex Hermitian system), :func:`spectral_conformal` (Mullen et al. 2008).
 * §11.6 cutting meshes into disks (closed or with holes, any genus, several
   components): :func:`cut_graph` (tree–cotree), :func:`cut_mesh`,
   :func:`cut_to_disk`, :func:`seam_edges`.
@@ -58,6 +59,8 @@ import scipy.sparse.linalg as spla
 from scipy.sparse.csgraph import connected_components, dijkstra, minimum_spanning_tree
 
 from ._validate import as_choice, as_indices, as_points, check_mesh
+from ._triangle_geometry import face_geometry
+from .accel import compiled, numba_available
 from .laplacian import cotan_laplacian, uniform_laplacian
 
 __all__ = [
@@ -69,6 +72,7 @@ __all__ = [
     "tutte",
     "harmonic",
     "conformal_energy_matrix",
+    "conformal_energy_hermitian",
     "conformal_energy",
     "lscm",
     "spectral_conformal",
@@ -515,7 +519,8 @@ def conformal_energy_matrix(V, F) -> sp.csr_matrix:
     -------
     Q : (2n, 2n) csr_matrix, symmetric positive semi-definite
         For ``x = UV.T.ravel()`` = :math:`(u_0..u_{n-1}, v_0..v_{n-1})`,
-        :math:`E_C(UV) = x^T Q x`.
+        :math:`E_C(UV) = x^T Q x`.  The real form ``[[Re H, -Im H], [Im H, Re H]]`` of
+        :func:`conformal_energy_hermitian`.
 
     Raises
     ------
@@ -545,30 +550,157 @@ def conformal_energy_matrix(V, F) -> sp.csr_matrix:
     >>> bool(abs(x @ (conformal_energy_matrix(V, F) @ x)) < 1e-12)
     True
     """
-    from .mesh import check_manifold
-    V, F = check_mesh(V, F)
-    check_manifold(F)
-    n = V.shape[0]
-    Q = sp.coo_matrix(_conformal_energy_triplets(V, F), shape=(2 * n, 2 * n)).tocsr()
+    H = conformal_energy_hermitian(V, F)
+    # the complex entry a + ib acts on (u, v) as the rotation-scale block [[a, -b], [b, a]]
+    Q = sp.bmat([[H.real, -H.imag], [H.imag, H.real]], format="csr")
     Q.eliminate_zeros()
     return Q
 
 
-def _conformal_energy_triplets(V, F, edge_map=None):
-    """Entries ``(rows, cols, values)`` of :func:`conformal_energy_matrix` (duplicates summed by COO->CSR).
+def conformal_energy_hermitian(V, F) -> sp.csr_matrix:
+    r"""The conformal energy as a complex Hermitian form: :math:`E_C = z^H H z`, ``z = u + i v`` (§11.5).
 
-    ``V``, ``F`` are already validated (manifold, oriented); ``edge_map``: the ``(E, fe)`` of
-    :func:`geomlab.mesh.edge_map` of ``F`` if the caller has it (the boundary half-edges come from it).
+    Parameters
+    ----------
+    V : (n, 3) ndarray of float
+    F : (m, 3) ndarray of int
+        Manifold, consistently oriented, with boundary.
+
+    Returns
+    -------
+    H : (n, n) csr_matrix of complex128, Hermitian positive semi-definite
+        :math:`H = \tfrac12 K + \tfrac{i}{4} B` with :math:`K = -L_w` (the cotangent weights of
+        :func:`geomlab.laplacian.cotan_laplacian`) and :math:`B_{ab} = 1 = -B_{ba}` for every
+        boundary half-edge :math:`a \to b` (surface on its left).
+
+    Raises
+    ------
+    ValueError
+        Bad or non-manifold mesh.
+
+    Notes
+    -----
+    The real matrix :math:`Q` of :func:`conformal_energy_matrix` couples :math:`(u_i, v_i)` and
+    :math:`(u_j, v_j)` only through blocks :math:`\begin{pmatrix} a & -b \\ b & a\end{pmatrix}`,
+    which multiply like the complex number :math:`a + ib`: with :math:`z = u + iv`,
+    :math:`Q x = y \iff H z = y_u + i y_v` and :math:`x^T Q x = z^H H z`.  This is how Lévy et al.
+    write LSCM (complex :math:`U_j = u_j + i v_j`); the area term is
+    :math:`\tfrac12\sum_{a\to b}(u_a v_b - u_b v_a) = \tfrac12\,\mathrm{Im}\sum_{a \to b} \bar z_a z_b`.
+    An :math:`n \times n` Hermitian factorization has a quarter of the index work of the
+    :math:`2n \times 2n` real one and half its multiply-adds (:func:`lscm` solves it).
+
+    References
+    ----------
+    B. Lévy, S. Petitjean, N. Ray, J. Maillot, "Least squares conformal maps for automatic
+    texture atlas generation", SIGGRAPH 2002 (§4, the complex form); P. Mullen et al., SGP 2008.
+
+    Examples
+    --------
+    >>> from geomlab.meshgen import disk
+    >>> V, F = disk(3, 10)
+    >>> z = V[:, 0] + 1j * V[:, 1]                # the identity map of a planar mesh is conformal
+    >>> H = conformal_energy_hermitian(V, F)
+    >>> bool(abs(z.conj() @ (H @ z)) < 1e-12), bool(abs(H - H.conj().T).max() == 0)
+    (True, True)
     """
-    from .mesh import directed_boundary_from_edge_map
-    n = V.shape[0]
-    K = (-cotan_laplacian(V, F)).tocoo()
-    a, b = _boundary_halfedges(F) if edge_map is None else directed_boundary_from_edge_map(F, *edge_map)
-    q = np.full(a.size, 0.25)
-    rows = np.concatenate([K.row, K.row + n, a, n + b, b, n + a])
-    cols = np.concatenate([K.col, K.col + n, n + b, a, n + a, b])
-    vals = np.concatenate([0.5 * K.data, 0.5 * K.data, -q, -q, q, q])  # Q = diag(K, K) / 2 - S
-    return vals, (rows, cols)
+    V, F, E, fe = _manifold_with_edge_map(V, F)
+    d, h = _conformal_energy_entries(V, F, E, fe)
+    return _hermitian_system(d, h, E, np.ones(d.size, dtype=bool), np.zeros(d.size))[0]
+
+
+def _manifold_with_edge_map(V, F):
+    """``check_mesh`` and the edge-manifold / orientation checks of the conformal energy, with the
+    edge map ``(E, fe)`` they used."""
+    from .mesh import check_manifold, edge_map
+    V, F = check_mesh(V, F)
+    check_manifold(F)
+    return (V, F, *edge_map(F))
+
+
+def _conformal_energy_entries(V, F, E, fe):
+    """``(d, h)``: :func:`conformal_energy_hermitian` has ``d`` (n,) on its diagonal and ``h`` (e,)
+    at ``(E[e, 0], E[e, 1])`` (``conj(h)`` at the transpose), for the edges ``E, fe`` of
+    :func:`geomlab.mesh.edge_map` of the validated (manifold, oriented) ``F``.
+
+    ``Re h_e = -w_e``, minus the sum of ``cot / 4`` over the corners opposite edge ``e`` (``K / 2``);
+    ``Im h_e = +-1/4`` on a boundary edge, ``+`` when its half-edge runs from ``E[e, 0]`` to
+    ``E[e, 1]``.
+    """
+    n, ne = V.shape[0], E.shape[0]
+    cot = face_geometry(V, F)[3]                           # (3, m); corner k faces edge fe[:, k + 1]
+    w = np.bincount(fe[:, [1, 2, 0]].T.ravel(), 0.25 * cot.ravel(), ne)
+    d = np.bincount(E[:, 0], w, n) + np.bincount(E[:, 1], w, n)
+    side = (np.bincount(fe.ravel(), minlength=ne) == 1)[fe.ravel()]       # boundary half-edges a -> b
+    a, b = F.ravel()[side], F[:, [1, 2, 0]].ravel()[side]
+    area = np.zeros(ne)
+    area[fe.ravel()[side]] = np.where(a < b, 0.25, -0.25)
+    return d, -w + 1j * area
+
+
+def _hermitian_system(d, h, E, keep, z):
+    """``H_KK`` as canonical CSR and ``-H_KP z_P``: the rows and columns ``keep`` (n,) bool of the
+    Hermitian matrix ``H`` with ``d`` on its diagonal, ``h`` at ``E`` and ``conj(h)`` at the
+    transpose, the others (``P``) moved to the right-hand side with the values ``z`` (n,).
+
+    ``E``: distinct pairs ``i < j`` sorted lexicographically, as :func:`geomlab.mesh.edge_map`
+    gives them; zero ``h`` are left out.  One pass by :func:`_hermitian_system_arrays`.
+    """
+    number = np.full(d.size, -1, dtype=np.int64)
+    kept = np.flatnonzero(keep)
+    number[kept] = np.arange(kept.size)                    # increasing: E stays sorted, i < j
+    kernel = compiled(_hermitian_system_arrays) if numba_available() else _hermitian_system_arrays
+    E = np.ascontiguousarray(E, dtype=np.int64)
+    indptr, cols, vals, rhs = kernel(d.astype(np.complex128), E[:, 0], E[:, 1], h.astype(np.complex128),
+                                     number, kept.size, z.astype(np.complex128))
+    return sp.csr_matrix((vals, cols, indptr), shape=(kept.size, kept.size)), rhs
+
+
+def _hermitian_system_arrays(d, lo, hi, h, number, n, z):
+    """``(indptr, indices, data, rhs)`` of :func:`_hermitian_system`, by counting (plain Python,
+    compiled when numba is there).  Kept row r = number[v] holds, by increasing column, the
+    entries of the edges with ``hi = v`` (met in increasing ``lo``, as ``E`` is sorted), the
+    diagonal, then those of the edges with ``lo = v`` (in increasing ``hi``)."""
+    indptr = np.zeros(n + 1, dtype=np.int64)
+    rhs = np.zeros(n, dtype=np.complex128)
+    for i in range(n):
+        indptr[i + 1] = 1
+    for e in range(lo.size):
+        a = number[lo[e]]
+        b = number[hi[e]]
+        if a >= 0 and b >= 0:
+            if h[e] != 0:                                  # (right angles: zero cotan weights)
+                indptr[a + 1] += 1
+                indptr[b + 1] += 1
+        elif a >= 0:                                       # H[lo, hi] z[hi] to the right-hand side
+            rhs[a] -= h[e] * z[hi[e]]
+        elif b >= 0:                                       # H[hi, lo] = conj(h)
+            rhs[b] -= h[e].conjugate() * z[lo[e]]
+    for i in range(n):
+        indptr[i + 1] += indptr[i]
+    cols = np.empty(indptr[n], dtype=np.int64)
+    vals = np.empty(indptr[n], dtype=np.complex128)
+    fill = indptr[:n].copy()
+    for e in range(lo.size):                               # below the diagonal: row hi, column lo
+        a = number[lo[e]]
+        b = number[hi[e]]
+        if a >= 0 and b >= 0 and h[e] != 0:
+            cols[fill[b]] = a
+            vals[fill[b]] = h[e].conjugate()
+            fill[b] += 1
+    for v in range(d.size):
+        r = number[v]
+        if r >= 0:
+            cols[fill[r]] = r
+            vals[fill[r]] = d[v]
+            fill[r] += 1
+    for e in range(lo.size):                               # above: row lo, column hi
+        a = number[lo[e]]
+        b = number[hi[e]]
+        if a >= 0 and b >= 0 and h[e] != 0:
+            cols[fill[a]] = b
+            vals[fill[a]] = h[e]
+            fill[a] += 1
+    return indptr, cols, vals, rhs
 
 
 def conformal_energy(V, F, UV) -> float:
@@ -646,7 +778,9 @@ def lscm(V, F, *, pinned=None, pinned_uv=None) -> np.ndarray:
     violation, which summed over triangles is :math:`E_C = x^T Q x`
     (:func:`conformal_energy_matrix`).  Pinning two vertices removes the
     4-dimensional kernel of similarities (translation, rotation, scale):
-    :math:`Q_{FF}\,x_F = -Q_{FP}\,x_P`, a sparse SPD system.  The boundary is
+    :math:`Q_{FF}\,x_F = -Q_{FP}\,x_P`, a sparse SPD system, solved in its complex form
+    :math:`H_{FF}\,z_F = -H_{FP}\,z_P` (:func:`conformal_energy_hermitian`, ``z = u + iv``:
+    the same solution, half the factorization work).  The boundary is
     free; triangles rarely flip but the image may overlap globally.
 
     References
@@ -664,38 +798,30 @@ def lscm(V, F, *, pinned=None, pinned_uv=None) -> np.ndarray:
     """
     V, F, loop, E, fe = _disk_with_edge_map(V, F)
     n = V.shape[0]
-    if pinned is None:
-        pinned = _farthest_boundary_pair(V, loop)
-    p = as_indices(pinned, n, name="pinned")
-    if p.size != 2 or p[0] == p[1]:
-        raise ValueError(f"pinned: got {p.tolist()}; expected two distinct vertex indices")
+    if pinned is None:                                     # (distinct boundary vertices: no check)
+        p = np.array(_farthest_boundary_pair(V, loop))
+    else:
+        p = as_indices(pinned, n, name="pinned")
+        if p.size != 2 or p[0] == p[1]:
+            raise ValueError(f"pinned: got {p.tolist()}; expected two distinct vertex indices")
     if pinned_uv is None:
-        pinned_uv = np.array([[0.0, 0.0], [np.linalg.norm(V[p[1]] - V[p[0]]), 0.0]])
-    P = as_points(pinned_uv, name="pinned_uv", dim=2)
-    if P.shape[0] != 2:
-        raise ValueError(f"pinned_uv: has shape {P.shape}; expected (2, 2)")
+        P = np.array([[0.0, 0.0], [np.linalg.norm(V[p[1]] - V[p[0]]), 0.0]])
+    else:
+        P = as_points(pinned_uv, name="pinned_uv", dim=2)
+        if P.shape[0] != 2:
+            raise ValueError(f"pinned_uv: has shape {P.shape}; expected (2, 2)")
     if not np.linalg.norm(P[1] - P[0]) > 0:
         raise ValueError("pinned_uv: the two positions coincide; expected distinct positions")
-    # Q assembled once as triplets; the pinned unknowns are eliminated by renumbering the free ones:
-    # Q_FF from the (free, free) entries, the right-hand side -Q_FP x_P from the (free, pinned) ones
-    vals, (rows, cols) = _conformal_energy_triplets(V, F, (E, fe))
-    fixed = np.concatenate([p, p + n])
-    xp = np.concatenate([P[:, 0], P[:, 1]])
-    number = np.full(2 * n, -1)
-    number[fixed] = np.arange(4)
-    free = np.flatnonzero(number < 0)
-    number[free] = np.arange(free.size)
-    is_free = np.ones(2 * n, dtype=bool)
-    is_free[fixed] = False
-    ff = is_free[rows] & is_free[cols]
-    fp = is_free[rows] & ~is_free[cols]
-    Qff = sp.coo_matrix((vals[ff], (number[rows[ff]], number[cols[ff]])), shape=(free.size, free.size)).tocsr()
-    Qff.eliminate_zeros()                                 # (right angles: zero cotan weights)
-    Qfp = sp.coo_matrix((vals[fp], (number[rows[fp]], number[cols[fp]])), shape=(free.size, 4)).tocsr()
-    x = np.zeros(2 * n)
-    x[fixed] = xp
-    x[free] = _spd_solver(Qff).solve(-(Qfp @ xp))
-    return np.ascontiguousarray(x.reshape(2, n).T)
+    # the Hermitian form H (n x n, z = u + iv) by edges; the pinned vertices P are eliminated:
+    # H_FF z_F = -H_FP z_P over the free ones F
+    d, h = _conformal_energy_entries(V, F, E, fe)
+    free = np.ones(n, dtype=bool)
+    free[p] = False
+    z = np.zeros(n, dtype=np.complex128)
+    z[p] = P[:, 0] + 1j * P[:, 1]
+    Hff, rhs = _hermitian_system(d, h, E, free, z)
+    z[free] = _spd_solver(Hff).solve(rhs)
+    return np.stack([z.real, z.imag], axis=1)
 
 
 def spectral_conformal(V, F) -> np.ndarray:

@@ -389,16 +389,18 @@ def _symbolic(A, order, method):
     inverse[order] = np.arange(n)
     k_perm = _permuted_lower if python else compiled(_permuted_lower)
     k_tree = _etree_counts if python else compiled(_etree_counts)
-    Bp, Bi, source = k_perm(n, A.indptr.astype(np.int64), A.indices.astype(np.int64), inverse)
+    Bp, Bi, source = k_perm(n, A.indptr.astype(np.int64, copy=False), A.indices.astype(np.int64, copy=False), inverse)
     parent, Lp = k_tree(n, Bp, Bi)
     counts = np.diff(Lp)
     return order, Bp, Bi, source, parent, Lp, float(np.sum(counts * (counts + 3.0) / 2.0))
 
 
 def canonical_csr(A):
-    """``A`` as a float64 CSR matrix in canonical form (sorted indices, no duplicates); a copy only
-    when it was not canonical.  Raises ValueError if ``A`` is not square."""
-    A = sp.csr_matrix(A, dtype=np.float64)
+    """``A`` as a float64 (complex128 if complex) CSR matrix in canonical form (sorted indices, no
+    duplicates); a copy only when it was not canonical.  Raises ValueError if ``A`` is not square."""
+    if not (isinstance(A, sp.csr_matrix) and A.dtype in (np.float64, np.complex128)):
+        A = sp.csr_matrix(A)
+        A = A.astype(np.complex128 if np.iscomplexobj(A.data) else np.float64, copy=False)
     if A.shape[0] != A.shape[1]:
         raise ValueError(f"A: expected a square matrix, got shape {A.shape}")
     if not A.has_canonical_format:
@@ -412,9 +414,14 @@ def canonical_csr(A):
 # --------------------------------------------------------------------------------------------
 
 def _ldl_numeric(n, Bp, Bi, Bx, Lp, parent, Li, Lx, D, pivot_rtol):
-    """Up-looking numeric LDL^T (Davis's ``ldl_numeric``); returns n, or the first k with
-    ``d_k <= pivot_rtol * a_kk`` (not positive definite, or singular up to rounding)."""
-    Y = np.zeros(n)
+    """Up-looking numeric LDL^H (Davis's ``ldl_numeric``); returns n, or the first k with
+    ``d_k <= pivot_rtol * a_kk`` (not positive definite, or singular up to rounding).
+
+    Real symmetric or complex Hermitian ``B`` (``conjugate`` is the identity on reals): row k
+    of ``L`` solves ``L_11 D y = A[:k, k]``, the conjugate of the stored row k of the lower
+    triangle, so ``l_kj = conj(y_j) / d_j`` and ``d_k = a_kk - sum_j l_kj y_j`` (real).
+    """
+    Y = np.zeros(n, dtype=Bx.dtype)
     pattern = np.empty(n, dtype=np.int64)
     flag = np.empty(n, dtype=np.int64)
     filled = np.zeros(n, dtype=np.int64)
@@ -424,9 +431,9 @@ def _ldl_numeric(n, Bp, Bi, Bx, Lp, parent, Li, Lx, D, pivot_rtol):
         akk = 0.0
         for p in range(Bp[k], Bp[k + 1]):
             i = Bi[p]
-            Y[i] += Bx[p]                               # scatter row k of A (columns <= k)
+            Y[i] += Bx[p].conjugate()                   # scatter column k of A (rows <= k)
             if i == k:
-                akk += Bx[p]
+                akk += Bx[p].real
             length = 0
             while i < k and flag[i] != k:               # the path from i towards k in the tree
                 pattern[length] = i
@@ -437,7 +444,7 @@ def _ldl_numeric(n, Bp, Bi, Bx, Lp, parent, Li, Lx, D, pivot_rtol):
                 top -= 1
                 length -= 1
                 pattern[top] = pattern[length]
-        d = Y[k]
+        d = Y[k].real
         Y[k] = 0.0
         for t in range(top, n):
             i = pattern[t]
@@ -446,8 +453,8 @@ def _ldl_numeric(n, Bp, Bi, Bx, Lp, parent, Li, Lx, D, pivot_rtol):
             end = Lp[i] + filled[i]
             for p in range(Lp[i], end):
                 Y[Li[p]] -= Lx[p] * yi
-            l_ki = yi / D[i]
-            d -= l_ki * yi
+            l_ki = yi.conjugate() / D[i]
+            d -= (l_ki * yi).real
             Li[end] = k
             Lx[end] = l_ki
             filled[i] += 1
@@ -458,10 +465,12 @@ def _ldl_numeric(n, Bp, Bi, Bx, Lp, parent, Li, Lx, D, pivot_rtol):
 
 
 def _ldl_solve(n, Lp, Li, Lx, D, order, B):
-    """``X = A^{-1} B`` for ``B`` of shape (n, m), from the factor of ``P A P^T``, one column at a time."""
+    """``X = A^{-1} B`` for ``B`` of shape (n, m), from the factor of ``P A P^T``, one column at a time.
+
+    ``B`` has the dtype of the result (complex when ``L`` or the right-hand side is complex)."""
     m = B.shape[1]
-    out = np.empty((n, m))
-    x = np.empty(n)
+    out = np.empty_like(B)
+    x = np.empty_like(B[:, 0])
     for c in range(m):
         for k in range(n):
             x[k] = B[order[k], c]                        # x = P b
@@ -471,10 +480,10 @@ def _ldl_solve(n, Lp, Li, Lx, D, order, B):
                 x[Li[p]] -= Lx[p] * xj
         for j in range(n):                               # D z = y
             x[j] /= D[j]
-        for j in range(n - 1, -1, -1):                   # L^T w = z
+        for j in range(n - 1, -1, -1):                   # L^H w = z
             s = x[j]
             for p in range(Lp[j], Lp[j + 1]):
-                s -= Lx[p] * x[Li[p]]
+                s -= Lx[p].conjugate() * x[Li[p]]
             x[j] = s
         for k in range(n):
             out[order[k], c] = x[k]                      # x = P^T w
@@ -499,7 +508,7 @@ class LDLFactor:
 
     def solve(self, B) -> np.ndarray:
         """``A^{-1} B`` for ``B`` of shape (n,) or (n, k) (float, finite: the caller checks)."""
-        B = np.asarray(B, dtype=np.float64)
+        B = np.asarray(B, dtype=np.result_type(self._Lx.dtype, B, np.float64))
         S = self.analysis
         kernel = _ldl_solve if runs_interpreted(S.method) else compiled(_ldl_solve)
         X = kernel(S.n, S._Lp, self._Li, self._Lx, self.D, S.order, np.ascontiguousarray(B.reshape(S.n, -1)))
@@ -531,7 +540,7 @@ def ldl_factorize(A, analysis: SymbolicLDL | None = None, *, method: str = "auto
     n = S.n
     Bx = A.data[S._source]
     Li = np.empty(S.nnz_L, dtype=np.int64)
-    Lx = np.empty(S.nnz_L)
+    Lx = np.empty(S.nnz_L, dtype=A.dtype)
     D = np.empty(n)
     kernel = _ldl_numeric if runs_interpreted(S.method) else compiled(_ldl_numeric)
     # a pivot below 16 eps a_kk has no correct digit: the matrix is singular to working precision

@@ -1,7 +1,8 @@
 """Compile the numba kernels once, into numba's on-disk cache (run by ``course.py`` after installing).
 
 The compiled kernels (graph searches, fast marching, exact geodesics, intrinsic Delaunay flips,
-the discrete geodesic graph, PCA normals, the sparse LDL^T factorization) are built with ``numba.njit(cache=True)``: the first call on a machine compiles
+the discrete geodesic graph, PCA normals, the sparse LDL^T factorization, real and complex,
+the mesh components and boundary loops) are built with ``numba.njit(cache=True)``: the first call on a machine compiles
 them (about half a minute in all on 2 cores) and every later process loads them from the cache in
 about a second.  Running this once at set-up time keeps that half minute out of the first
 notebook that needs a kernel, so that every notebook stays within its 30 s budget.
@@ -24,7 +25,9 @@ def _factorize_once(V, F):
     import scipy.sparse as sp
     from .laplacian import cotan_laplacian
     from .sparse_ldl import SymbolicLDL, ldl_factorize
+    from .linalg import SPDSolver
     A = (sp.identity(len(V), format="csr") - cotan_laplacian(V, F)).tocsr()
+    SPDSolver(A)                                    # its compiled symmetry test
     return ldl_factorize(A, SymbolicLDL(A, method="compiled")).solve(np.ones(len(V)))
 
 
@@ -47,6 +50,7 @@ def warm_up(log=print) -> list[str]:
     from .geodesics.fast_marching import FastMarching
     from .intrinsic import intrinsic_delaunay
     from .normal_estimation import pca_normals
+    from .parametrization import lscm
 
     V, F = meshgen.icosphere(1)
     Vd, Fd = meshgen.disk(4, 12)                    # obtuse angles: the unfolding kernel runs too
@@ -59,6 +63,8 @@ def warm_up(log=print) -> list[str]:
         "discrete geodesic graph": lambda: DiscreteGeodesicGraph(V, F, eps=0.1, method="compiled"),
         "PCA normals": lambda: pca_normals(V, k=6),
         "sparse LDL^T": lambda: _factorize_once(V, F),
+        # the complex (Hermitian) LDL^H, the union-find components and the boundary-loop walk
+        "LSCM": lambda: lscm(*meshgen.hemisphere(8, 3)),
     }
     done = []
     for name, step in steps.items():

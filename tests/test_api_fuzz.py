@@ -511,6 +511,7 @@ def _recipes():
     r["parametrization.tutte"] = hem(pa.tutte, weights=Choice("uniform"))
     r["parametrization.harmonic"] = hem(pa.harmonic)
     r["parametrization.conformal_energy_matrix"] = dsk(pa.conformal_energy_matrix)
+    r["parametrization.conformal_energy_hermitian"] = dsk(pa.conformal_energy_hermitian)
     r["parametrization.conformal_energy"] = dsk(pa.conformal_energy, VField(V_DSK[:, :2]))
     r["parametrization.lscm"] = hem(pa.lscm)
     r["parametrization.spectral_conformal"] = hem(pa.spectral_conformal)

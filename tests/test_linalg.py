@@ -9,6 +9,7 @@ import pytest
 import scipy.sparse as sp
 
 from geomlab import laplacian, meshgen
+from geomlab.accel import numba_available
 from geomlab.linalg import SPDSolver
 
 
@@ -75,8 +76,11 @@ def test_matrix_checks(method):
     Anan.data[5] = np.nan
     with pytest.raises(ValueError, match="A: contains NaN or inf"):
         SPDSolver(Anan, method=method)
-    with pytest.raises(ValueError, match="A: expected a real matrix"):
-        SPDSolver(A.astype(complex), method=method)
+    with pytest.raises(ValueError, match="A: expected a real or complex matrix"):
+        SPDSolver(A.astype(bool), method=method)
+    Ah = (A + 1j * sp.triu(A, 1)).tocsr()                # complex, but A_ij != conj(A_ji)
+    with pytest.raises(ValueError, match=r"A: not Hermitian: max \|A_ij - conj\(A_ji\)\|"):
+        SPDSolver(Ah, method=method)
     Ans = A.tolil()
     Ans[0, 1] += 0.01                                   # one-sided change: not symmetric
     with pytest.raises(ValueError, match=r"A: not symmetric: max \|A_ij - A_ji\| = 0.01 at \((0, 1|1, 0)\)"):
@@ -160,3 +164,55 @@ def test_checks_do_not_slow_construction_measurably():
     SPDSolver(A)
     t_total = time.perf_counter() - t
     assert t_check < 0.05 and t_check < t_total
+
+
+@pytest.mark.parametrize("method", ["cholesky", "cg"])
+def test_hermitian_system_is_its_real_form(method):
+    """A complex Hermitian H solves like its real form [[Re H, -Im H], [Im H, Re H]] (2n x 2n)."""
+    rng = np.random.default_rng(11)
+    A = _spd()
+    n = A.shape[0]
+    S = sp.random(n, n, density=0.05, random_state=3, format="csr")
+    H = (A.astype(complex) + 0.1j * (S - S.T)).tocsr()     # Hermitian; positive definite for this size of Im
+    Q = sp.bmat([[H.real, -H.imag], [H.imag, H.real]], format="csr")
+    b = rng.standard_normal(n) + 1j * rng.standard_normal(n)
+    z = SPDSolver(H, method=method).solve(b)
+    x = SPDSolver(Q, method="cholesky").solve(np.concatenate([b.real, b.imag]))
+    tol = 1e-10 if method == "cholesky" else 1e-7              # CG stops at rtol 1e-9 of the residual
+    assert z.dtype == np.complex128
+    assert np.abs(z - (x[:n] + 1j * x[n:])).max() <= tol * np.abs(x).max()
+    assert np.abs(H @ z - b).max() <= tol * np.abs(b).max() * 10
+    zr = SPDSolver(H, method=method).solve(b.real)             # a real right-hand side of a complex system
+    assert zr.dtype == np.complex128 and np.abs(H @ zr - b.real).max() <= tol * 10
+    with pytest.raises(ValueError, match="expected a real array"):
+        SPDSolver(A, method=method).solve(b)                   # complex B for a real A
+    lam_min = np.linalg.eigvalsh(H.toarray())[0]
+    with pytest.raises(ValueError, match="not positive definite"):      # positive diagonal, indefinite
+        SPDSolver((H - 1.5 * lam_min * sp.identity(n)).tocsr(), method="cholesky")
+
+
+@pytest.mark.skipif(not numba_available(), reason="numba not installed")
+def test_the_compiled_symmetry_test_agrees_with_the_transpose():
+    """SPDSolver's symmetry test without A^T (compiled binary search) gives what A - A^H gives."""
+    from geomlab.accel import compiled
+    from geomlab.linalg import _hermitian_defect
+    kernel = compiled(_hermitian_defect)
+    n = 40
+    for trial in range(120):
+        R = sp.random(n, n, density=0.1, random_state=trial, format="csr")
+        if trial % 3:
+            R = R + 1j * sp.random(n, n, density=0.1, random_state=1000 + trial, format="csr")
+        A = (R + R.conj().T if trial % 2 else R).tolil()
+        if trial % 5 == 0:
+            A[3, 7] = 0.25                                     # one-sided entry: another pattern or value
+        A = sp.csr_matrix(A)
+        A.sum_duplicates()
+        AT = A.T.tocsr()
+        pattern = np.array_equal(AT.indptr, A.indptr) and np.array_equal(AT.indices, A.indices)
+        symmetric, defect = kernel(n, A.indptr, A.indices, A.data)
+        assert bool(symmetric) == pattern, trial
+        if pattern and A.nnz:
+            ref = float(np.abs(A.data - AT.data.conj()).max())
+            # the same differences; |.| of a complex number (hypot) may differ by an ulp between
+            # numba and numpy
+            assert abs(defect - ref) <= 4 * np.finfo(float).eps * ref, trial

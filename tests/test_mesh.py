@@ -5,6 +5,7 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components as cc
 
 from geomlab import mesh, meshgen
+from geomlab.accel import numba_available
 
 CLOSED = {  # name: (generator, chi, genus)
     "icosphere": (lambda: meshgen.icosphere(2), 2, 0),
@@ -337,3 +338,26 @@ def test_split_components():
     # a bow tie: the shared vertex is in both parts
     parts = mesh.split_components(np.zeros((5, 3)), [[0, 1, 2], [0, 3, 4]])
     assert [p[2].tolist() for p in parts] == [[0, 1, 2], [0, 3, 4]]
+
+
+@pytest.mark.skipif(not numba_available(), reason="numba not installed")
+def test_compiled_components_are_the_scipy_components():
+    """The union-find of components_from_edge_map (compiled) numbers the faces as its scipy path."""
+    from geomlab.accel import compiled
+    from geomlab.mesh import _face_components, _face_edge_graph
+    rng = np.random.default_rng(12)
+    cases = [meshgen.icosphere(1)[1], np.array([[0, 1, 2], [0, 1, 3], [0, 1, 4], [5, 6, 7]])]   # + a fin
+    for k in range(20):                                        # soups: several components, fins, pinches
+        n = int(rng.integers(5, 40))
+        F = np.array([rng.choice(n, 3, replace=False) for _ in range(int(rng.integers(1, 30)))])
+        cases.append(F)
+    for F in cases:
+        E, fe = mesh.edge_map(F)
+        c, lab = compiled(_face_components)(fe.astype(np.int64), E.shape[0])
+        c0, lab0 = cc(_face_edge_graph(fe, E.shape[0]), directed=True, connection="weak")
+        lab0 = lab0[:len(F)]
+        first = np.unique(lab0, return_index=True)[1]
+        rank = np.empty(c0, dtype=np.int64)
+        rank[np.argsort(first)] = np.arange(c0)
+        assert c == c0 and np.array_equal(lab, rank[lab0])
+        assert np.array_equal(_face_components(fe, E.shape[0])[1], lab)   # the kernel run interpreted

@@ -5,7 +5,8 @@ import pytest
 from geomlab import data, meshgen
 from geomlab import parametrization as P
 from geomlab.ddg import face_areas
-from geomlab.mesh import boundary_loops, euler_characteristic
+from geomlab.accel import numba_available
+from geomlab.mesh import boundary_loops, edges, euler_characteristic
 
 HEMI = data.load("hemisphere")
 DISK = data.load("disk")
@@ -170,6 +171,64 @@ def test_conformal_energy_is_dirichlet_minus_area():
     Vd, Fd = DISK
     assert abs(Vd[:, :2].T.ravel() @ (P.conformal_energy_matrix(Vd, Fd) @ Vd[:, :2].T.ravel())) < 1e-12
     assert x.shape == (2 * V.shape[0],)
+
+
+def test_the_hermitian_form_is_the_real_energy():
+    """z^H H z = x^T Q x for z = u + iv, and Q is H's real form [[Re H, -Im H], [Im H, Re H]]."""
+    import scipy.sparse as sp
+    V, F = HEMI
+    H, Q = P.conformal_energy_hermitian(V, F), P.conformal_energy_matrix(V, F)
+    assert np.iscomplexobj(H.data) and abs(H - H.conj().T).max() == 0 and H.has_canonical_format
+    R = sp.bmat([[H.real, -H.imag], [H.imag, H.real]], format="csr")
+    assert abs(R - Q).max() == 0
+    UV = np.random.default_rng(8).normal(size=(V.shape[0], 2))
+    z, x = UV[:, 0] + 1j * UV[:, 1], UV.T.ravel()
+    e = z.conj() @ (H @ z)
+    assert abs(e.imag) <= 1e-12 * abs(e) and abs(e.real - x @ (Q @ x)) <= 1e-12 * abs(e)
+    # the pattern: the diagonal and the mesh's edges, but for those of zero weight (right angles)
+    assert H.nnz == np.count_nonzero(H.toarray()) and H.nnz <= V.shape[0] + 2 * len(edges(F))
+
+
+def test_lscm_solves_the_real_pinned_system():
+    """The complex solve gives the minimizer of the real 2n x 2n system Q_FF x_F = -Q_FP x_P."""
+    import scipy.sparse.linalg as spla
+    for (V, F), pinned, puv in [(HEMI, [0, 16], [[0.0, 0.0], [2.0, 0.0]]),
+                                (jittered_disk(seed=3), [2, 9], [[1.0, -1.0], [0.5, 3.0]])]:
+        n = V.shape[0]
+        Q = P.conformal_energy_matrix(V, F).tocsr()
+        fixed = np.r_[pinned, np.array(pinned) + n]
+        free = np.setdiff1d(np.arange(2 * n), fixed)
+        xp = np.r_[np.array(puv)[:, 0], np.array(puv)[:, 1]]
+        x = np.zeros(2 * n)
+        x[fixed] = xp
+        x[free] = spla.spsolve(Q[free][:, free].tocsc(), -(Q[free][:, fixed] @ xp))
+        UV = P.lscm(V, F, pinned=pinned, pinned_uv=puv)
+        assert np.abs(UV - x.reshape(2, n).T).max() <= 1e-10 * np.abs(x).max()
+
+
+@pytest.mark.skipif(not numba_available(), reason="numba not installed")
+def test_the_pinned_hermitian_system_kernel_compiled_and_interpreted():
+    from geomlab.accel import compiled
+    from geomlab.mesh import edge_map
+    V, F = jittered_disk(seed=4)
+    E, fe = edge_map(F)
+    d, h = P._conformal_energy_entries(V, F, E, fe)
+    h[3] = 0.0                                                  # a zero weight is left out
+    keep = np.ones(V.shape[0], dtype=bool)
+    keep[[0, 5]] = False
+    z = np.zeros(V.shape[0], dtype=complex)
+    z[[0, 5]] = [1.0 + 2.0j, -0.5j]
+    number = np.full(keep.size, -1)
+    number[keep] = np.arange(keep.sum())
+    args = (d.astype(complex), E[:, 0].copy(), E[:, 1].copy(), h, number, int(keep.sum()), z)
+    out_py, out_c = P._hermitian_system_arrays(*args), compiled(P._hermitian_system_arrays)(*args)
+    for a, b in zip(out_py, out_c):
+        assert np.array_equal(a, b)
+    A, rhs = P._hermitian_system(d, h, E, keep, z)
+    full = P._hermitian_system(d, h, E, np.ones(keep.size, dtype=bool), z)[0].toarray()
+    np.testing.assert_allclose(A.toarray(), full[keep][:, keep], rtol=0, atol=0)
+    np.testing.assert_allclose(rhs, -(full[keep][:, ~keep] @ z[~keep]), rtol=1e-14, atol=1e-14)
+    assert A.has_canonical_format and A.nnz == np.count_nonzero(full[keep][:, keep])
 
 
 # ----------------------------------------------------------------------------- distortion

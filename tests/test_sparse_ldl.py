@@ -205,3 +205,55 @@ def _factorize_two_in_child(mats):
     b = np.ones(mats[0].shape[0])
     return all(np.linalg.norm(A @ s.solve(b) - b) <= 1e-11 * np.linalg.norm(b)
                for A, s in zip(mats, spd_solvers(mats, threads=2)))
+
+
+def hermitian_mesh_matrix(V, F, t=1e-3, seed=0):
+    """``M - t L_w + i t S`` with S real antisymmetric on the mesh's edges: Hermitian positive definite
+    (``|S_ij| <= |L_ij| / 2`` keeps it diagonally dominant where M - tL is)."""
+    A = mesh_matrix(V, F, t)
+    U = sp.triu(cotan_laplacian(V, F), 1).tocoo()
+    w = np.random.default_rng(seed).uniform(-0.5, 0.5, U.nnz) * np.abs(U.data) * t
+    S = sp.coo_matrix((w, (U.row, U.col)), shape=A.shape)
+    return (A + 1j * (S - S.T)).tocsr()
+
+
+@pytest.mark.parametrize("method", ["python", pytest.param("compiled", marks=needs_numba)])
+def test_hermitian_factor_is_the_cholesky_factor(method):
+    H = permuted(hermitian_mesh_matrix(*meshgen.icosphere(1)), seed=5)   # 42 x 42 complex
+    assert abs(H - H.conj().T).max() == 0 and np.iscomplexobj(H.data)
+    S = SymbolicLDL(H, method=method)
+    f = ldl_factorize(H, S)
+    P = H.toarray()[S.order][:, S.order]
+    C = np.linalg.cholesky(P)                                   # P H P^T = C C^H = L D L^H
+    assert f.D.dtype == np.float64 and f._Lx.dtype == np.complex128
+    assert np.allclose(f.D, np.abs(np.diag(C)) ** 2, rtol=1e-12, atol=0)
+    Ld = np.eye(len(P), dtype=complex)
+    Lp, Li, Lx = S._Lp, f._Li, f._Lx
+    for j in range(len(P)):
+        Ld[Li[Lp[j]:Lp[j + 1]], j] = Lx[Lp[j]:Lp[j + 1]]
+    assert np.allclose(Ld, C / np.diag(C), rtol=0, atol=1e-12)
+    b = np.random.default_rng(6).standard_normal((len(P), 2)) @ np.array([1.0, 1j])
+    assert np.abs(H @ f.solve(b) - b).max() <= 1e-12 * np.abs(b).max()
+    assert np.iscomplexobj(f.solve(b.real))                   # a real right-hand side: complex solution
+
+
+@needs_numba
+def test_hermitian_python_and_compiled_agree():
+    """Same order and pattern; the values agree to rounding, not bit for bit: CPython divides a
+    complex number by a real pivot with Smith's algorithm, numba componentwise (an ulp apart)."""
+    H = hermitian_mesh_matrix(*data.load("bumpy_sphere"))
+    Sp, Sc = SymbolicLDL(H, method="python"), SymbolicLDL(H, method="compiled")
+    assert np.array_equal(Sp.order, Sc.order) and Sp.nnz_L == Sc.nnz_L
+    fp, fc = ldl_factorize(H, Sp), ldl_factorize(H, Sc)
+    assert np.array_equal(fp._Li, fc._Li)
+    assert np.allclose(fp.D, fc.D, rtol=1e-13, atol=0) and np.allclose(fp._Lx, fc._Lx, rtol=0, atol=1e-13)
+    B = np.random.default_rng(7).standard_normal((H.shape[0], 2)) + 1j
+    assert np.abs(fp.solve(B) - fc.solve(B)).max() <= 1e-12 * np.abs(fc.solve(B)).max()
+    assert np.linalg.norm(H @ fc.solve(B) - B) <= 1e-11 * np.linalg.norm(B)
+
+
+def test_an_indefinite_hermitian_matrix_is_refused():
+    H = hermitian_mesh_matrix(*meshgen.icosphere(1))
+    lam = np.linalg.eigvalsh(H.toarray())
+    with pytest.raises(NotPositiveDefinite):
+        ldl_factorize((H - 0.5 * (lam[0] + lam[1]) * sp.identity(H.shape[0])).tocsr(), method="python")

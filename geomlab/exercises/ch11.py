@@ -214,7 +214,7 @@ LSCM = Exercise(
     reference=lambda V, F, p, puv: P.lscm(V, F, pinned=p, pinned_uv=puv), make_cases=_lscm_cases,
     compare=allclose(atol=1e-8, rtol=1e-6),
     reimplements=("geomlab.parametrization.lscm", "geomlab.parametrization.conformal_energy_matrix",
-                  "geomlab.parametrization._conformal_energy_triplets",
+                  "geomlab.parametrization.conformal_energy_hermitian",
                   "geomlab.parametrization.spectral_conformal"))
 
 EXERCISES = (COUNT_FLIPS, TRIANGLE_SINGULAR_VALUES, CONFORMAL_DISTORTION, UNIFORM_TUTTE, TUTTE_EMBEDDING, LSCM)
