@@ -121,17 +121,20 @@ def as_points(P, *, name: str = "P", dim: int | None = None, min_count: int = 1,
         raise ValueError(f"{name}: has {A.shape[0]} row(s); expected at least {min_count}")
     A = np.ascontiguousarray(A, dtype=np.float64)
     if A.size:
-        lo, hi = A.min(axis=0), A.max(axis=0)
-        # a NaN or inf reaches lo or hi (the sum alone may also overflow: then look at A itself)
-        if not np.isfinite(lo.sum() + hi.sum()) and not np.isfinite(A).all():
+        # whole-array reductions: min(axis=0) of an (n, 3) array is some 40x slower
+        lo, hi = A.min(), A.max()
+        # a NaN or inf reaches lo or hi (their sum alone may also overflow: then look at A itself)
+        if not np.isfinite(lo + hi) and not np.isfinite(A).all():
             bad = np.argwhere(~np.isfinite(A))[0]
             raise ValueError(f"{name}: contains NaN or inf (first at row {bad[0]}, column {bad[1]}); "
                              "expected finite coordinates")
-        _check_magnitude(max(-lo.min(), hi.max()), name, "coordinates")
-        extent = float((hi - lo).max())
-        if 0.0 < extent < MIN_EXTENT:
-            raise ValueError(f"{name}: points spanning only {extent:.3g} underflow when squared; expected an "
-                             f"extent >= {MIN_EXTENT:g} (or identical points) -- rescale the input")
+        _check_magnitude(max(-lo, hi), name, "coordinates")
+        if hi > lo:                                            # the largest extent along one axis
+            cols = [A[:, k] for k in range(A.shape[1])] if A.shape[1] <= 8 else list(A.T)
+            extent = max(float(c.max() - c.min()) for c in cols)
+            if 0.0 < extent < MIN_EXTENT:
+                raise ValueError(f"{name}: points spanning only {extent:.3g} underflow when squared; expected an "
+                                 f"extent >= {MIN_EXTENT:g} (or identical points) -- rescale the input")
     return A
 
 

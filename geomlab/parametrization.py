@@ -604,8 +604,8 @@ def conformal_energy_hermitian(V, F) -> sp.csr_matrix:
     (True, True)
     """
     V, F, E, fe = _manifold_with_edge_map(V, F)
-    d, h = _conformal_energy_entries(V, F, E, fe)
-    return _hermitian_system(d, h, E, np.ones(d.size, dtype=bool), np.zeros(d.size))[0]
+    n = V.shape[0]
+    return _hermitian_system(V, F, E, fe, np.ones(n, dtype=bool), np.zeros(n))[0]
 
 
 def _manifold_with_edge_map(V, F):
@@ -617,85 +617,94 @@ def _manifold_with_edge_map(V, F):
     return (V, F, *edge_map(F))
 
 
-def _conformal_energy_entries(V, F, E, fe):
-    """``(d, h)``: :func:`conformal_energy_hermitian` has ``d`` (n,) on its diagonal and ``h`` (e,)
-    at ``(E[e, 0], E[e, 1])`` (``conj(h)`` at the transpose), for the edges ``E, fe`` of
-    :func:`geomlab.mesh.edge_map` of the validated (manifold, oriented) ``F``.
+def _hermitian_system(V, F, E, fe, keep, z):
+    """The conformal energy's Hermitian form restricted to the vertices ``keep`` (n,) bool: ``H_KK``
+    as canonical CSR, and ``-H_KP z_P``, the other vertices ``P`` moved to the right-hand side
+    with their values ``z`` (n,).
 
-    ``Re h_e = -w_e``, minus the sum of ``cot / 4`` over the corners opposite edge ``e`` (``K / 2``);
-    ``Im h_e = +-1/4`` on a boundary edge, ``+`` when its half-edge runs from ``E[e, 0]`` to
-    ``E[e, 1]``.
+    ``V``, ``F`` validated (manifold, oriented); ``E, fe``: their :func:`geomlab.mesh.edge_map`.
+    One pass over the corners and edges by :func:`_hermitian_system_arrays` (compiled when numba
+    is there), the cotangents from :func:`geomlab._triangle_geometry.face_geometry`.
     """
-    n, ne = V.shape[0], E.shape[0]
-    cot = face_geometry(V, F)[3]                           # (3, m); corner k faces edge fe[:, k + 1]
-    w = np.bincount(fe[:, [1, 2, 0]].T.ravel(), 0.25 * cot.ravel(), ne)
-    d = np.bincount(E[:, 0], w, n) + np.bincount(E[:, 1], w, n)
-    side = (np.bincount(fe.ravel(), minlength=ne) == 1)[fe.ravel()]       # boundary half-edges a -> b
-    a, b = F.ravel()[side], F[:, [1, 2, 0]].ravel()[side]
-    area = np.zeros(ne)
-    area[fe.ravel()[side]] = np.where(a < b, 0.25, -0.25)
-    return d, -w + 1j * area
-
-
-def _hermitian_system(d, h, E, keep, z):
-    """``H_KK`` as canonical CSR and ``-H_KP z_P``: the rows and columns ``keep`` (n,) bool of the
-    Hermitian matrix ``H`` with ``d`` on its diagonal, ``h`` at ``E`` and ``conj(h)`` at the
-    transpose, the others (``P``) moved to the right-hand side with the values ``z`` (n,).
-
-    ``E``: distinct pairs ``i < j`` sorted lexicographically, as :func:`geomlab.mesh.edge_map`
-    gives them; zero ``h`` are left out.  One pass by :func:`_hermitian_system_arrays`.
-    """
-    number = np.full(d.size, -1, dtype=np.int64)
+    number = np.full(V.shape[0], -1, dtype=np.int64)
     kept = np.flatnonzero(keep)
     number[kept] = np.arange(kept.size)                    # increasing: E stays sorted, i < j
     kernel = compiled(_hermitian_system_arrays) if numba_available() else _hermitian_system_arrays
-    E = np.ascontiguousarray(E, dtype=np.int64)
-    indptr, cols, vals, rhs = kernel(d.astype(np.complex128), E[:, 0], E[:, 1], h.astype(np.complex128),
-                                     number, kept.size, z.astype(np.complex128))
+    indptr, cols, vals, rhs = kernel(face_geometry(V, F)[3], F, fe, E, number, kept.size,
+                                     np.asarray(z, dtype=np.complex128))
     return sp.csr_matrix((vals, cols, indptr), shape=(kept.size, kept.size)), rhs
 
 
-def _hermitian_system_arrays(d, lo, hi, h, number, n, z):
-    """``(indptr, indices, data, rhs)`` of :func:`_hermitian_system`, by counting (plain Python,
-    compiled when numba is there).  Kept row r = number[v] holds, by increasing column, the
-    entries of the edges with ``hi = v`` (met in increasing ``lo``, as ``E`` is sorted), the
-    diagonal, then those of the edges with ``lo = v`` (in increasing ``hi``)."""
+def _hermitian_system_arrays(cot, F, fe, E, number, n, z):
+    """``(indptr, indices, data, rhs)`` of :func:`_hermitian_system` (plain Python, compiled when numba
+    is there).
+
+    1. Edge values ``h_e`` for the edges ``E`` (pairs ``i < j``, sorted): ``Re h_e = -w_e``, minus the
+       sum of ``cot / 4`` over the corners facing edge e (``K / 2``, ``K = -L_w``); ``Im h_e = +-1/4``
+       on a boundary edge, ``+`` when its half-edge runs from ``E[e, 0]`` to ``E[e, 1]`` (the area
+       term); the diagonal ``d_v = sum_e w_e`` over the edges at v.  ``H`` has ``h_e`` at ``E[e]``,
+       ``conj(h_e)`` at the transpose.
+    2. Kept row ``r = number[v]`` holds, by increasing column, the edges with ``E[e, 1] = v`` (met
+       in increasing ``E[e, 0]``, as ``E`` is sorted), the diagonal, then the edges with
+       ``E[e, 0] = v``; an edge to a vertex not kept moves ``H[r, j] z_j`` to the right-hand side.
+       Zero values (right angles: zero cotan weights) are left out.
+    """
+    m = F.shape[0]
+    ne = E.shape[0]
+    w = np.zeros(ne)
+    sides = np.zeros(ne, dtype=np.int64)
+    for f in range(m):
+        for k in range(3):
+            sides[fe[f, k]] += 1
+            w[fe[f, (k + 1) % 3]] += 0.25 * cot[k, f]      # corner k faces edge (F[f, k+1], F[f, k+2])
+    h = np.empty(ne, dtype=np.complex128)
+    for e in range(ne):
+        h[e] = -w[e]
+    for f in range(m):
+        for k in range(3):
+            e = fe[f, k]
+            if sides[e] == 1:                              # boundary half-edge F[f, k] -> F[f, k+1]
+                h[e] += 0.25j if F[f, k] < F[f, (k + 1) % 3] else -0.25j
+    d = np.zeros(number.size)
+    for e in range(ne):
+        d[E[e, 0]] += w[e]
+        d[E[e, 1]] += w[e]
     indptr = np.zeros(n + 1, dtype=np.int64)
     rhs = np.zeros(n, dtype=np.complex128)
     for i in range(n):
         indptr[i + 1] = 1
-    for e in range(lo.size):
-        a = number[lo[e]]
-        b = number[hi[e]]
+    for e in range(ne):
+        a = number[E[e, 0]]
+        b = number[E[e, 1]]
         if a >= 0 and b >= 0:
-            if h[e] != 0:                                  # (right angles: zero cotan weights)
+            if h[e] != 0:
                 indptr[a + 1] += 1
                 indptr[b + 1] += 1
-        elif a >= 0:                                       # H[lo, hi] z[hi] to the right-hand side
-            rhs[a] -= h[e] * z[hi[e]]
-        elif b >= 0:                                       # H[hi, lo] = conj(h)
-            rhs[b] -= h[e].conjugate() * z[lo[e]]
+        elif a >= 0:                                       # H[i, j] z_j to the right-hand side
+            rhs[a] -= h[e] * z[E[e, 1]]
+        elif b >= 0:                                       # H[j, i] = conj(h)
+            rhs[b] -= h[e].conjugate() * z[E[e, 0]]
     for i in range(n):
         indptr[i + 1] += indptr[i]
     cols = np.empty(indptr[n], dtype=np.int64)
     vals = np.empty(indptr[n], dtype=np.complex128)
     fill = indptr[:n].copy()
-    for e in range(lo.size):                               # below the diagonal: row hi, column lo
-        a = number[lo[e]]
-        b = number[hi[e]]
+    for e in range(ne):                                    # below the diagonal: row E[e, 1]
+        a = number[E[e, 0]]
+        b = number[E[e, 1]]
         if a >= 0 and b >= 0 and h[e] != 0:
             cols[fill[b]] = a
             vals[fill[b]] = h[e].conjugate()
             fill[b] += 1
-    for v in range(d.size):
+    for v in range(number.size):
         r = number[v]
         if r >= 0:
             cols[fill[r]] = r
             vals[fill[r]] = d[v]
             fill[r] += 1
-    for e in range(lo.size):                               # above: row lo, column hi
-        a = number[lo[e]]
-        b = number[hi[e]]
+    for e in range(ne):                                    # above: row E[e, 0]
+        a = number[E[e, 0]]
+        b = number[E[e, 1]]
         if a >= 0 and b >= 0 and h[e] != 0:
             cols[fill[a]] = b
             vals[fill[a]] = h[e]
@@ -740,8 +749,10 @@ def conformal_energy(V, F, UV) -> float:
 
 def _farthest_boundary_pair(V, loop):
     P = V[loop]
-    a = int(np.argmax(np.linalg.norm(P - P[0], axis=1)))
-    b = int(np.argmax(np.linalg.norm(P - P[a], axis=1)))
+    D = P - P[0]
+    a = int(np.argmax(np.einsum("ij,ij->i", D, D)))
+    D = P - P[a]
+    b = int(np.argmax(np.einsum("ij,ij->i", D, D)))
     return int(loop[a]), int(loop[b])
 
 
@@ -814,14 +825,13 @@ def lscm(V, F, *, pinned=None, pinned_uv=None) -> np.ndarray:
         raise ValueError("pinned_uv: the two positions coincide; expected distinct positions")
     # the Hermitian form H (n x n, z = u + iv) by edges; the pinned vertices P are eliminated:
     # H_FF z_F = -H_FP z_P over the free ones F
-    d, h = _conformal_energy_entries(V, F, E, fe)
     free = np.ones(n, dtype=bool)
     free[p] = False
     z = np.zeros(n, dtype=np.complex128)
     z[p] = P[:, 0] + 1j * P[:, 1]
-    Hff, rhs = _hermitian_system(d, h, E, free, z)
+    Hff, rhs = _hermitian_system(V, F, E, fe, free, z)
     z[free] = _spd_solver(Hff).solve(rhs)
-    return np.stack([z.real, z.imag], axis=1)
+    return z.view(np.float64).reshape(n, 2)                # (u, v) = (Re z, Im z), no copy
 
 
 def spectral_conformal(V, F) -> np.ndarray:

@@ -208,27 +208,29 @@ def test_lscm_solves_the_real_pinned_system():
 
 @pytest.mark.skipif(not numba_available(), reason="numba not installed")
 def test_the_pinned_hermitian_system_kernel_compiled_and_interpreted():
+    """The kernel gives the same arrays interpreted and compiled; H_FF and -H_FP z_P are the blocks of
+    the full H (with a right angle: a zero weight, left out of the pattern)."""
+    from geomlab._triangle_geometry import face_geometry
     from geomlab.accel import compiled
     from geomlab.mesh import edge_map
-    V, F = jittered_disk(seed=4)
+    V, F = meshgen.disk(3, 8)                                  # a regular disk: some right angles
     E, fe = edge_map(F)
-    d, h = P._conformal_energy_entries(V, F, E, fe)
-    h[3] = 0.0                                                  # a zero weight is left out
     keep = np.ones(V.shape[0], dtype=bool)
     keep[[0, 5]] = False
     z = np.zeros(V.shape[0], dtype=complex)
     z[[0, 5]] = [1.0 + 2.0j, -0.5j]
     number = np.full(keep.size, -1)
     number[keep] = np.arange(keep.sum())
-    args = (d.astype(complex), E[:, 0].copy(), E[:, 1].copy(), h, number, int(keep.sum()), z)
+    args = (face_geometry(V, F)[3], F, fe, E, number, int(keep.sum()), z)
     out_py, out_c = P._hermitian_system_arrays(*args), compiled(P._hermitian_system_arrays)(*args)
     for a, b in zip(out_py, out_c):
         assert np.array_equal(a, b)
-    A, rhs = P._hermitian_system(d, h, E, keep, z)
-    full = P._hermitian_system(d, h, E, np.ones(keep.size, dtype=bool), z)[0].toarray()
-    np.testing.assert_allclose(A.toarray(), full[keep][:, keep], rtol=0, atol=0)
+    A, rhs = P._hermitian_system(V, F, E, fe, keep, z)
+    full = P._hermitian_system(V, F, E, fe, np.ones(keep.size, dtype=bool), z)[0].toarray()
+    np.testing.assert_array_equal(A.toarray(), full[keep][:, keep])
     np.testing.assert_allclose(rhs, -(full[keep][:, ~keep] @ z[~keep]), rtol=1e-14, atol=1e-14)
     assert A.has_canonical_format and A.nnz == np.count_nonzero(full[keep][:, keep])
+    assert np.count_nonzero(full) < V.shape[0] + 2 * len(E)   # the disk has zero-weight edges
 
 
 # ----------------------------------------------------------------------------- distortion
