@@ -1,5 +1,9 @@
 r"""Sparse :math:`LDL^T` factorization of a symmetric positive definite matrix, compiled by numba.
 
+Complex Hermitian positive definite matrices are factorized as :math:`LDL^H` by the same kernels
+(``conjugate`` is the identity on reals; :math:`D` stays real): :func:`geomlab.parametrization.lscm`
+solves its :math:`n \times n` complex system so instead of the real :math:`2n \times 2n` one.
+
 The direct solver behind :class:`geomlab.linalg.SPDSolver` (implicit smoothing, fairing,
 deformation, parametrization, the heat method), and the one that lets the heat method (§15.4.4)
 factorize its two or three matrices from **one** ordering and **one** symbolic analysis.  Three
@@ -516,11 +520,12 @@ class LDLFactor:
 
 
 def ldl_factorize(A, analysis: SymbolicLDL | None = None, *, method: str = "auto") -> LDLFactor:
-    """Numeric :math:`LDL^T` factorization of the SPD matrix ``A``.
+    """Numeric :math:`LDL^T` factorization of the SPD matrix ``A`` (:math:`LDL^H` if complex Hermitian).
 
     Parameters
     ----------
-    A : (n, n) sparse matrix, symmetric (not checked here: :class:`geomlab.linalg.SPDSolver` does).
+    A : (n, n) sparse matrix, real symmetric or complex Hermitian (not checked here:
+        :class:`geomlab.linalg.SPDSolver` does).
     analysis : SymbolicLDL, optional
         Of ``A``'s pattern (computed when omitted).
     method : {"auto", "compiled", "python"}, keyword-only (when ``analysis`` is omitted).
