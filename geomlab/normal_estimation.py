@@ -246,6 +246,8 @@ def _grid_neighbourhoods(P, k):
             if float(np.prod(dims.astype(np.float64))) <= 4 * n + 64:
                 break
             h *= 1.25
+        else:
+            return None
         counts = np.zeros(int(np.prod(dims)), dtype=np.int64)
         _compiled(_grid_bin)(P, lo, h, dims, key, counts)
         if attempt == 0:
