@@ -480,8 +480,9 @@ def _ldl_solve(n, Lp, Li, Lx, D, order, B):
             x[k] = B[order[k], c]                        # x = P b
         for j in range(n):                               # L y = x  (unit lower, by columns)
             xj = x[j]
-            for p in range(Lp[j], Lp[j + 1]):
-                x[Li[p]] -= Lx[p] * xj
+            if xj != 0:                                  # a sparse b (a heat source) touches few columns
+                for p in range(Lp[j], Lp[j + 1]):
+                    x[Li[p]] -= Lx[p] * xj
         for j in range(n):                               # D z = y
             x[j] /= D[j]
         for j in range(n - 1, -1, -1):                   # L^H w = z

@@ -131,6 +131,7 @@ class HeatSolver:
             self._Lw = symmetric_from_faces(FT, 0.5 * cot, self.n)            # = cotan_laplacian(V, F)
             self._Mi = vertex_mass(FT, sq, dbl, cot, dot, self.n, "barycentric")
         self._labels = topo.labels
+        self._single_component = bool(self.n) and not self._labels.any()   # every vertex in component 0
         self._boundary_vertices = topo.boundary_vertex
         self._Lw_diagonal = _diagonal_positions(self._Lw)
         Ld = self._Lw.diagonal() if self._Lw_diagonal is None else self._Lw.data[self._Lw_diagonal]
@@ -248,6 +249,8 @@ class HeatSolver:
         pos = np.einsum("ki,kij->kj", bary, P)
         near = np.linalg.norm(P - pos[:, None, :], axis=2)
         at_src = np.einsum("ki,ki->k", bary, phi[self.F[faces]] - near)
+        if self._single_component:                      # (the usual case: no masks)
+            return phi - at_src.min()
         lab_src = self._labels[self.F[faces, 0]]
         out = np.full(self.n, np.inf)
         for c in np.unique(lab_src):
