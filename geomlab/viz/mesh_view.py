@@ -406,6 +406,16 @@ class MeshView:
         self.legend.layout.display = None if show else "none"
 
     @property
+    def wire(self):
+        """The wireframe's ``pythreejs.LineSegments`` (visible when :attr:`wireframe` is on)."""
+        return self._wire
+
+    @property
+    def edges(self) -> np.ndarray:
+        """The unique edges (e, 2) of ``F`` that the wireframe draws (a copy)."""
+        return self._edges.copy()
+
+    @property
     def legend_range(self):
         """``(vmin, vmax)`` of the colour bar, or None when no scalars are shown."""
         return None if self.scalars is None else (self.vmin, self.vmax)

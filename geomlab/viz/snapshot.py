@@ -264,9 +264,9 @@ def render(view, *, supersample: int = 2) -> np.ndarray:
         _triangles(img, zinv, cam, V, F, np.asarray(view.colors, dtype=float), Nv, flat, light_dir)
     diag = float(np.linalg.norm(V.max(axis=0) - V.min(axis=0))) or 1.0
     tol = 4e-3 * diag
-    if view._wire.visible:
-        E = view._edges
-        _segments(img, zinv, cam, V[E[:, 0]], V[E[:, 1]], _rgb(view._wire.material.color), tol, s)
+    if view.wire.visible:
+        E = view.edges
+        _segments(img, zinv, cam, V[E[:, 0]], V[E[:, 1]], _rgb(view.wire.material.color), tol, s)
     for ov in view.overlays.values():
         obj = ov["object"]
         if not obj.visible:
