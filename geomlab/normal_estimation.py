@@ -75,25 +75,21 @@ def _neighbourhoods(P, k, radius):
 
     Returns ``order`` (n,), ``idx`` (n, k) (or (n, max count), -1 padded) and ``counts`` (None for k-NN),
     where row r of ``idx`` is the neighbourhood of ``P[order[r]]`` and indexes ``P[order]``: points close
-    in space are close in memory, so the gathers ``P[order][idx]`` stay in cache.  The order is the
-    kd-tree's leaf order, or for k-NN in 3D with numba the cell order of :func:`_grid_neighbourhoods`
-    (the same neighbour sets, each row sorted by distance).
+    in space are close in memory, so the gathers ``P[order][idx]`` stay in cache.  k-NN neighbourhoods
+    come from :meth:`~geomlab.pointsets.NeighborSearch.self_knn` (its order and rows); balls from the
+    kd-tree, in its leaf order.
     """
     if (k is None) == (radius is None):
         raise ValueError("k, radius: give exactly one of k (nearest neighbours) or radius (ball)")
+    search = NeighborSearch(P)
     if k is not None:
         k = as_nonnegative_int(k, name="k", minimum=P.shape[1], maximum=len(P))
-        if P.shape[1] == 3 and _numba_available():
-            nb = _grid_neighbourhoods(P, k)
-            if nb is not None:
-                return nb
-    search = NeighborSearch(P)
+        order, idx = search.self_knn(k)
+        return order, idx, None
     order = search.order
     rank = np.empty_like(order)
     rank[order] = np.arange(len(order))
     Q = P[order]
-    if k is not None:
-        return order, rank[search.knn(Q, k)[1]], None
     radius = as_positive(radius, name="radius")
     balls = search.ball(Q, radius)
     counts = np.array([len(b) for b in balls])
@@ -103,174 +99,19 @@ def _neighbourhoods(P, k, radius):
     return order, idx, counts
 
 
-# --- k nearest neighbours on a uniform grid (compiled; numba only) --------------------------------
-# The k-NN of every point of a 3D cloud by a bucket grid: about 4 points per non-empty cell, cells
-# searched ring by ring around the query's cell, a cell skipped when its box is farther than the
-# current (k+1)-th candidate, stopped when the (k+1)-th candidate is nearer than everything outside
-# the searched block.  The (k+1)-th neighbour is kept to certify the answer: when it is as near as the
-# k-th (up to a relative 1e-10 of the squared distance, far above rounding), the k-NN set is not
-# unique, and that row is redone by the kd-tree of NeighborSearch, so every neighbour set is exactly
-# the kd-tree's (same for rows whose search visits too many cells: far outliers).
-
-_GRID_OCCUPANCY = 4          # target points per non-empty cell
-_GRID_TIE = 1e-10            # relative gap between the k-th and (k+1)-th squared distances
-_GRID_MAX_CELLS = 4096       # cells one query may visit before it is left to the kd-tree
-_GRID_THREADS_FROM = 20000   # points from which the search and the PCA run on all cores
-
-
-def _grid_bin(P, lo, h, dims, key, counts):
-    """Row-major cell of every point, ``key`` (n,), and the number of points per cell, ``counts``."""
-    nx, ny, nz = dims[0], dims[1], dims[2]
-    for i in range(P.shape[0]):
-        ix = min(int((P[i, 0] - lo[0]) / h), nx - 1)
-        iy = min(int((P[i, 1] - lo[1]) / h), ny - 1)
-        iz = min(int((P[i, 2] - lo[2]) / h), nz - 1)
-        c = (ix * ny + iy) * nz + iz
-        key[i] = c
-        counts[c] += 1
-
-
-def _grid_sort(key, start, order):
-    """Counting sort of the points by cell (stable): ``order`` lists cell 0's points, then cell 1's, ..."""
-    fill = start[:-1].copy()
-    for i in range(key.shape[0]):
-        order[fill[key[i]]] = i
-        fill[key[i]] += 1
-
-
-def _grid_knn(Q, lo, h, dims, start, r0, r1, k, tie, max_cells, slack, idx, flag):
-    """k-NN (sorted by distance) of the points ``Q[r0:r1]`` among all of ``Q`` (sorted by cell).
-
-    ``idx[r]`` gets the indices into ``Q``; ``flag[r]`` is set when the set is not certified (a near
-    tie between the k-th and the (k+1)-th neighbour, or more than ``max_cells`` cells searched).
-    Distances to cell boxes are lowered by ``slack`` (a bound on the rounding of the binning).
-    """
-    nx, ny, nz = dims[0], dims[1], dims[2]
-    bd = np.empty(k + 1)                          # the k + 1 nearest so far, ascending
-    bi = np.empty(k + 1, dtype=np.int64)
-    for r in range(r0, r1):
-        qx, qy, qz = Q[r, 0], Q[r, 1], Q[r, 2]
-        cx = min(int((qx - lo[0]) / h), nx - 1)
-        cy = min(int((qy - lo[1]) / h), ny - 1)
-        cz = min(int((qz - lo[2]) / h), nz - 1)
-        for j in range(k + 1):
-            bd[j] = np.inf
-            bi[j] = -1
-        visited = 0
-        m = 0                                     # ring: cells at Chebyshev distance m from (cx, cy, cz)
-        while True:
-            for ix in range(max(cx - m, 0), min(cx + m, nx - 1) + 1):
-                bx = qx - (lo[0] + (ix + 1) * h) if ix < cx else (lo[0] + ix * h - qx if ix > cx else 0.0)
-                bx = max(bx - slack, 0.0)
-                on_x = ix == cx - m or ix == cx + m
-                for iy in range(max(cy - m, 0), min(cy + m, ny - 1) + 1):
-                    by = qy - (lo[1] + (iy + 1) * h) if iy < cy else (lo[1] + iy * h - qy if iy > cy else 0.0)
-                    by = max(by - slack, 0.0)
-                    bxy = bx * bx + by * by
-                    if bxy * (1.0 - 1e-9) > bd[k]:
-                        continue
-                    step = 1 if (on_x or iy == cy - m or iy == cy + m) else max(2 * m, 1)
-                    for iz in range(cz - m, cz + m + 1, step):
-                        if iz < 0 or iz >= nz:
-                            continue
-                        bz = qz - (lo[2] + (iz + 1) * h) if iz < cz else (lo[2] + iz * h - qz if iz > cz else 0.0)
-                        bz = max(bz - slack, 0.0)
-                        if (bxy + bz * bz) * (1.0 - 1e-9) > bd[k]:
-                            continue
-                        visited += 1
-                        c = (ix * ny + iy) * nz + iz
-                        for p in range(start[c], start[c + 1]):
-                            dx, dy, dz = Q[p, 0] - qx, Q[p, 1] - qy, Q[p, 2] - qz
-                            d2 = dx * dx + dy * dy + dz * dz
-                            if d2 < bd[k]:                # insert, keeping bd ascending
-                                j = k
-                                while j > 0 and bd[j - 1] > d2:
-                                    bd[j] = bd[j - 1]
-                                    bi[j] = bi[j - 1]
-                                    j -= 1
-                                bd[j] = d2
-                                bi[j] = p
-            # distance from q to the outside of the searched (2m + 1)^3 block (inf: it covers the grid)
-            out = np.inf
-            if cx - m > 0:
-                out = min(out, qx - (lo[0] + (cx - m) * h))
-            if cx + m < nx - 1:
-                out = min(out, lo[0] + (cx + m + 1) * h - qx)
-            if cy - m > 0:
-                out = min(out, qy - (lo[1] + (cy - m) * h))
-            if cy + m < ny - 1:
-                out = min(out, lo[1] + (cy + m + 1) * h - qy)
-            if cz - m > 0:
-                out = min(out, qz - (lo[2] + (cz - m) * h))
-            if cz + m < nz - 1:
-                out = min(out, lo[2] + (cz + m + 1) * h - qz)
-            if out == np.inf:
-                break
-            out = max(out - slack, 0.0)
-            if bd[k] <= out * out * (1.0 - 1e-9) or visited > max_cells:
-                break
-            m += 1
-        for j in range(k):
-            idx[r, j] = bi[j]
-        flag[r] = visited > max_cells or (bd[k] < np.inf and bd[k] - bd[k - 1] <= tie * bd[k])
+_THREADS_FROM = 20000        # points from which the PCA pass runs on all cores
 
 
 def _in_chunks(kernel, n):
     """Run ``kernel(r0, r1)`` over ``range(n)`` split in one chunk per core (the kernels release the GIL)."""
     workers = min(len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1, 8)
-    if n < _GRID_THREADS_FROM or workers < 2:
+    if n < _THREADS_FROM or workers < 2:
         kernel(0, n)
         return
     cuts = np.linspace(0, n, workers + 1).astype(np.int64)
     with ThreadPoolExecutor(max_workers=workers) as pool:
         for f in [pool.submit(kernel, int(a), int(b)) for a, b in zip(cuts[:-1], cuts[1:])]:
             f.result()
-
-
-def _grid_neighbourhoods(P, k):
-    """``(order, idx, None)`` as :func:`_neighbourhoods` for k-NN in 3D, by the compiled grid search.
-
-    Returns None when the cloud is too uneven for a uniform grid (too many points per cell).
-    """
-    n = len(P)
-    lo = P.min(axis=0)
-    ext = P.max(axis=0) - lo
-    if not np.isfinite(ext).all() or ext.max() == 0.0:
-        return None
-    e = np.maximum(ext, ext.max() * 1e-3)
-    h = float((np.prod(e) / n * k) ** (1.0 / 3.0))
-    key = np.empty(n, dtype=np.int64)
-    for attempt in range(2):                       # the second pass adapts h to the occupancy
-        for _ in range(64):                        # at most 4 n + 64 cells
-            dims = np.floor(ext / h).astype(np.int64) + 1
-            if float(np.prod(dims.astype(np.float64))) <= 4 * n + 64:
-                break
-            h *= 1.25
-        else:
-            return None
-        counts = np.zeros(int(np.prod(dims)), dtype=np.int64)
-        _compiled(_grid_bin)(P, lo, h, dims, key, counts)
-        if attempt == 0:
-            occupancy = n / np.count_nonzero(counts)          # a surface: occupancy ~ h^2
-            h *= float(np.sqrt(_GRID_OCCUPANCY / occupancy))
-    if float(counts @ counts) > 64.0 * k * n:      # points scanned per cell visit, on average: too uneven
-        return None
-    slack = 1e-12 * float(np.abs(lo).max() + ext.max())
-    start = np.zeros(len(counts) + 1, dtype=np.int64)
-    np.cumsum(counts, out=start[1:])
-    order = np.empty(n, dtype=np.int64)
-    _compiled(_grid_sort)(key, start, order)
-    Q = P[order]
-    idx = np.empty((n, k), dtype=np.int64)
-    flag = np.zeros(n, dtype=np.bool_)
-    knn = _compiled(_grid_knn)
-    _in_chunks(lambda r0, r1: knn(Q, lo, h, dims, start, r0, r1, k, _GRID_TIE, _GRID_MAX_CELLS, slack, idx, flag), n)
-    redo = np.flatnonzero(flag)
-    if len(redo):                                  # not certified: the kd-tree's answer for those rows
-        rank = np.empty_like(order)
-        rank[order] = np.arange(n)
-        idx[redo] = rank[NeighborSearch(P).knn(Q[redo], k)[1]]
-    return order, idx, None
 
 
 def _check_counts(order, counts, d):
@@ -430,10 +271,9 @@ def pca_normals(P, *, k: int | None = 12, radius: float | None = None):
 
     Notes
     -----
-    With numba, 3D k-NN neighbourhoods come from a compiled bucket-grid search that hands every
-    row whose k-NN set is not unique (a tie with the (k+1)-th point) to the kd-tree, so the
-    neighbourhoods are exactly those of :class:`~geomlab.pointsets.NeighborSearch`; the scatter
-    matrices and their 3x3 eigenproblems are one compiled pass; both run on all cores.
+    k-NN neighbourhoods from :meth:`~geomlab.pointsets.NeighborSearch.self_knn` (in 3D with
+    numba a compiled grid search whose neighbour sets are exactly the kd-tree's); with numba in 3D
+    the scatter matrices and their 3x3 eigenproblems are one compiled pass, run on all cores.
 
     Examples
     --------

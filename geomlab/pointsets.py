@@ -2,7 +2,9 @@
 
 A point cloud is an unordered set of points :math:`P = \\{p_i\\} \\subset \\mathbb R^d`;
 every algorithm on it needs fast *neighbourhood* queries, answered by a
-spatial partitioning structure (here a KD-tree, :class:`scipy.spatial.cKDTree`):
+spatial partitioning structure (here a KD-tree, :class:`scipy.spatial.cKDTree`, and
+for the k nearest neighbours of a 3D cloud's own points, with numba, a uniform grid
+whose answers are certified to be the tree's: :class:`NeighborSearch`):
 
 * k nearest neighbours :math:`N_k(q)`: the ``k`` points closest to ``q``;
 * ball (radius) neighbours :math:`N_r(q) = \\{p_i : \\|p_i - q\\| \\le r\\}`.
@@ -17,22 +19,32 @@ References
 .. [1] Bentley, "Multidimensional binary search trees used for associative
    searching", CACM 18(9), 1975.
 .. [2] Ericson, *Real-Time Collision Detection*, Morgan Kaufmann 2005, §5.1.5
-   (closest point on a triangle).
+   (closest point on a triangle), §7.1 (uniform grids).
 .. [3] Taubin, "Estimation of planar curves, surfaces and nonplanar space curves
    defined by implicit equations", IEEE PAMI 13(11), 1991 (first-order distance).
 """
 from __future__ import annotations
 
+import os
+from concurrent.futures import ThreadPoolExecutor
+from functools import cached_property
+
 import numpy as np
 
 from ._validate import as_choice, as_nonnegative_int, as_points, as_positive, check_mesh
+from .accel import compiled as _compiled, numba_available as _numba_available
 
 __all__ = ["NeighborSearch", "knn", "ball", "distance_to_implicit", "project_to_implicit",
            "closest_point_triangles", "distance_to_mesh", "MeshDistance"]
 
 
 class NeighborSearch:
-    """KD-tree over a point set, built once, queried many times (§1.1).
+    """k nearest and ball neighbours in a point set, set up once, queried many times (§1.1).
+
+    A KD-tree (:class:`scipy.spatial.cKDTree`, built on first use) answers every query; in 3D with
+    numba, the k nearest neighbours of the points themselves (:meth:`self_knn`, and :meth:`knn`
+    when ``Q`` is ``P``) come from a compiled uniform-grid search that certifies each answer and
+    leaves every row it cannot certify to the tree, so the answers are the tree's (see Notes).
 
     Parameters
     ----------
@@ -43,6 +55,22 @@ class NeighborSearch:
     ----------
     P : (n, d) float64
     tree : scipy.spatial.cKDTree
+        Built on first use.
+
+    Notes
+    -----
+    The grid search (bucket grid, Ericson 2005 §7.1): cells of about 4 points (the size adapted to
+    the occupancy of a first binning, so it suits surfaces as well as volumes), the points sorted by
+    cell, and every point's cells searched ring by ring (Chebyshev distance 0, 1, ...) with the
+    cells farther than the current (k+1)-th candidate skipped, until that candidate is nearer than
+    everything outside the searched block.  The (k+1)-th neighbour certifies the set: when it is as
+    near as the k-th (relative gap ``<= 1e-10`` of the squared distances, far above rounding) the
+    k-NN set is not unique and the row is answered by the tree; so are rows that visit more than
+    4096 cells (far outliers), and whole clouds too uneven for one grid.  The neighbour sets are
+    then exactly the tree's.  :meth:`knn` (from 5000 points) also leaves to the tree the rows with
+    two (nearly) equidistant neighbours, so its rows equal the tree's in order too (ties are ordered
+    by the tree); the grid and the PCA pass of :func:`geomlab.normal_estimation.pca_normals` release the
+    GIL and run on all cores.
 
     Examples
     --------
@@ -55,27 +83,33 @@ class NeighborSearch:
     """
 
     def __init__(self, P):
-        from scipy.spatial import cKDTree
         self.P = as_points(P, name="P")
-        self.tree = cKDTree(self.P)
-        self._order = None
 
-    @property
+    @cached_property
+    def tree(self):
+        """The KD-tree over ``P`` (:class:`scipy.spatial.cKDTree`), built on first use."""
+        from scipy.spatial import cKDTree
+        return cKDTree(self.P)
+
+    @cached_property
     def order(self) -> np.ndarray:
         """A spatially coherent ordering of ``P``: the kd-tree's leaf order, (n,) int64.
 
         Points close in space are close in ``P[order]``, so queries and gathers made in this
         order hit the cache (and the tree) far more often than in a random order.
         """
-        if self._order is None:
-            self._order = np.asarray(self.tree.indices, dtype=np.int64)
-        return self._order
+        return np.asarray(self.tree.indices, dtype=np.int64)
 
     def __len__(self):
         return self.P.shape[0]
 
     def _queries(self, Q):
         return as_points(Q, name="Q", dim=self.P.shape[1], allow_empty=True)
+
+    def _tree_knn(self, Q, k):
+        d, i = self.tree.query(Q, k=k, workers=-1)
+        return (np.asarray(d, dtype=np.float64).reshape(len(Q), k),
+                np.asarray(i, dtype=np.int64).reshape(len(Q), k))
 
     def knn(self, Q, k: int = 1):
         """The ``k`` nearest points of ``P`` to every query.
@@ -94,15 +128,69 @@ class NeighborSearch:
         """
         Q = self._queries(Q)
         k = as_nonnegative_int(k, name="k", minimum=1, maximum=len(self))
-        # queries of the point set itself run in the tree's spatial order (each answered independently,
-        # so the result is the same; several times faster on large unordered clouds)
-        order = self.order if Q.shape == self.P.shape and np.array_equal(Q, self.P) else None
-        d, i = self.tree.query(Q if order is None else Q[order], k=k, workers=-1)
-        d = np.asarray(d, dtype=np.float64).reshape(len(Q), k)
-        i = np.asarray(i, dtype=np.int64).reshape(len(Q), k)
-        if order is not None:
-            d[order], i[order] = d.copy(), i.copy()
+        if not (Q.shape == self.P.shape and np.array_equal(Q, self.P)):
+            return self._tree_knn(Q, k)
+        # queries of the point set itself: by the grid in 3D (rows with ties left to the tree), else
+        # by the tree in its spatial order (each query is answered independently, so the result is
+        # the same; several times faster on large unordered clouds)
+        grid = _grid_self_knn(self.P, k, strict=True) if len(self) >= _GRID_KNN_FROM else None
+        if grid is None:
+            order = self.order
+            d, i = self._tree_knn(Q[order], k)
+        else:
+            order, i, d2, flag = grid
+            d = np.sqrt(d2)
+            i = order[i]
+            redo = np.flatnonzero(flag)
+            if len(redo):
+                d[redo], i[redo] = self._tree_knn(self.P[order[redo]], k)
+        d[order], i[order] = d.copy(), i.copy()
         return d, i
+
+    def self_knn(self, k: int):
+        """The ``k`` nearest neighbours of every point of ``P``, rows in a spatially coherent order.
+
+        Parameters
+        ----------
+        k : int, 1 <= k <= n
+
+        Returns
+        -------
+        order : (n,) int64
+            A permutation of the points: points close in space are close in ``P[order]``.
+        idx : (n, k) int64
+            Row ``r`` is the neighbourhood of ``P[order[r]]`` (the point itself included), as
+            indices into ``P[order]``, ascending by distance.  The sets are those of
+            :meth:`knn` on ``P`` (equidistant neighbours may come in another order).
+
+        Notes
+        -----
+        Made for passes over all neighbourhoods (e.g. PCA normals): the gathers ``P[order][idx]``
+        stay in cache.  ``order`` is the grid's cell order (3D with numba; see the class Notes) or
+        :attr:`order`.
+
+        Examples
+        --------
+        >>> P = np.array([[0.0, 0, 0], [5, 0, 0], [1, 0, 0], [6, 0, 0]])
+        >>> order, idx = NeighborSearch(P).self_knn(2)
+        >>> sorted(map(sorted, order[idx].tolist()))
+        [[0, 2], [0, 2], [1, 3], [1, 3]]
+        """
+        k = as_nonnegative_int(k, name="k", minimum=1, maximum=len(self))
+        grid = _grid_self_knn(self.P, k, strict=False)
+        if grid is not None:
+            order, idx, _, flag = grid
+            redo = np.flatnonzero(flag)
+            if not len(redo):
+                return order, idx
+        else:
+            order, redo = self.order, None
+        rank = np.empty_like(order)
+        rank[order] = np.arange(len(order))
+        if redo is None:
+            return order, rank[self._tree_knn(self.P[order], k)[1]]
+        idx[redo] = rank[self._tree_knn(self.P[order[redo]], k)[1]]
+        return order, idx
 
     def nearest(self, Q):
         """Nearest point: ``(dist (q,), idx (q,))``."""
@@ -169,6 +257,201 @@ def ball(P, Q, r: float):
     [[0, 1], []]
     """
     return NeighborSearch(P).ball(Q, r)
+
+
+# ----------------------------------------------------------------------------- k-NN on a uniform grid
+# The k-NN of every point of a 3D cloud by a bucket grid (compiled; numba only), the self-query path of
+# NeighborSearch (see its Notes): about 4 points per non-empty cell, cells searched ring by ring around
+# the query's cell, a cell skipped when its box is farther than the current (k+1)-th candidate, stopped
+# when the (k+1)-th candidate is nearer than everything outside the searched block.  The (k+1)-th
+# neighbour is kept to certify the answer: when it is as near as the k-th (up to a relative 1e-10 of
+# the squared distance, far above rounding), the k-NN set is not unique, and the row is flagged for the
+# kd-tree (same for rows whose search visits too many cells: far outliers).
+
+_GRID_OCCUPANCY = 4          # target points per non-empty cell
+_GRID_TIE = 1e-10            # relative gap between the k-th and (k+1)-th squared distances
+_GRID_MAX_CELLS = 4096       # cells one query may visit before it is left to the kd-tree
+_GRID_THREADS_FROM = 20000   # points from which the search runs on all cores
+_GRID_KNN_FROM = 5000        # knn: smaller clouds go to the tree (as fast; numba is not loaded for them)
+_POOLS = {}
+
+
+def _grid_bin(P, lo, h, dims, key, counts):
+    """Row-major cell of every point, ``key`` (n,), and the number of points per cell, ``counts``."""
+    nx, ny, nz = dims[0], dims[1], dims[2]
+    for i in range(P.shape[0]):
+        ix = min(int((P[i, 0] - lo[0]) / h), nx - 1)
+        iy = min(int((P[i, 1] - lo[1]) / h), ny - 1)
+        iz = min(int((P[i, 2] - lo[2]) / h), nz - 1)
+        c = (ix * ny + iy) * nz + iz
+        key[i] = c
+        counts[c] += 1
+
+
+def _grid_sort(key, start, order):
+    """Counting sort of the points by cell (stable): ``order`` lists cell 0's points, then cell 1's, ..."""
+    fill = start[:-1].copy()
+    for i in range(key.shape[0]):
+        order[fill[key[i]]] = i
+        fill[key[i]] += 1
+
+
+def _grid_knn(Q, lo, h, dims, start, r0, r1, k, tie, max_cells, slack, strict, idx, dist, flag):
+    """k-NN (sorted by distance) of the points ``Q[r0:r1]`` among all of ``Q`` (sorted by cell).
+
+    ``idx[r]`` gets the indices into ``Q`` and, unless ``dist`` is empty, ``dist[r]`` the squared
+    distances; ``flag[r]`` is set when the set is not certified (a near tie between the k-th and the
+    (k+1)-th neighbour, or more than ``max_cells`` cells searched) and, if ``strict``, also when two of
+    the k neighbours are (nearly) equidistant.  Distances to cell boxes are lowered by ``slack`` (a
+    bound on the rounding of the binning).
+    """
+    nx, ny, nz = dims[0], dims[1], dims[2]
+    bd = np.empty(k + 1)                          # the k + 1 nearest so far, ascending
+    bi = np.empty(k + 1, dtype=np.int64)
+    for r in range(r0, r1):
+        qx, qy, qz = Q[r, 0], Q[r, 1], Q[r, 2]
+        cx = min(int((qx - lo[0]) / h), nx - 1)
+        cy = min(int((qy - lo[1]) / h), ny - 1)
+        cz = min(int((qz - lo[2]) / h), nz - 1)
+        for j in range(k + 1):
+            bd[j] = np.inf
+            bi[j] = -1
+        visited = 0
+        m = 0                                     # ring: cells at Chebyshev distance m from (cx, cy, cz)
+        while True:
+            for ix in range(max(cx - m, 0), min(cx + m, nx - 1) + 1):
+                bx = qx - (lo[0] + (ix + 1) * h) if ix < cx else (lo[0] + ix * h - qx if ix > cx else 0.0)
+                bx = max(bx - slack, 0.0)
+                on_x = ix == cx - m or ix == cx + m
+                for iy in range(max(cy - m, 0), min(cy + m, ny - 1) + 1):
+                    by = qy - (lo[1] + (iy + 1) * h) if iy < cy else (lo[1] + iy * h - qy if iy > cy else 0.0)
+                    by = max(by - slack, 0.0)
+                    bxy = bx * bx + by * by
+                    if bxy * (1.0 - 1e-9) > bd[k]:
+                        continue
+                    step = 1 if (on_x or iy == cy - m or iy == cy + m) else max(2 * m, 1)
+                    for iz in range(cz - m, cz + m + 1, step):
+                        if iz < 0 or iz >= nz:
+                            continue
+                        bz = qz - (lo[2] + (iz + 1) * h) if iz < cz else (lo[2] + iz * h - qz if iz > cz else 0.0)
+                        bz = max(bz - slack, 0.0)
+                        if (bxy + bz * bz) * (1.0 - 1e-9) > bd[k]:
+                            continue
+                        visited += 1
+                        c = (ix * ny + iy) * nz + iz
+                        for p in range(start[c], start[c + 1]):
+                            dx, dy, dz = Q[p, 0] - qx, Q[p, 1] - qy, Q[p, 2] - qz
+                            d2 = dx * dx + dy * dy + dz * dz
+                            if d2 < bd[k]:                # insert, keeping bd ascending
+                                j = k
+                                while j > 0 and bd[j - 1] > d2:
+                                    bd[j] = bd[j - 1]
+                                    bi[j] = bi[j - 1]
+                                    j -= 1
+                                bd[j] = d2
+                                bi[j] = p
+            # distance from q to the outside of the searched (2m + 1)^3 block (inf: it covers the grid)
+            out = np.inf
+            if cx - m > 0:
+                out = min(out, qx - (lo[0] + (cx - m) * h))
+            if cx + m < nx - 1:
+                out = min(out, lo[0] + (cx + m + 1) * h - qx)
+            if cy - m > 0:
+                out = min(out, qy - (lo[1] + (cy - m) * h))
+            if cy + m < ny - 1:
+                out = min(out, lo[1] + (cy + m + 1) * h - qy)
+            if cz - m > 0:
+                out = min(out, qz - (lo[2] + (cz - m) * h))
+            if cz + m < nz - 1:
+                out = min(out, lo[2] + (cz + m + 1) * h - qz)
+            if out == np.inf:
+                break
+            out = max(out - slack, 0.0)
+            if bd[k] <= out * out * (1.0 - 1e-9) or visited > max_cells:
+                break
+            m += 1
+        for j in range(k):
+            idx[r, j] = bi[j]
+        if dist.shape[0] > 0:
+            for j in range(k):
+                dist[r, j] = bd[j]
+        bad = visited > max_cells or (bd[k] < np.inf and bd[k] - bd[k - 1] <= tie * bd[k])
+        if strict and not bad:
+            for j in range(1, k):
+                if bd[j] - bd[j - 1] <= tie * bd[j]:
+                    bad = True
+                    break
+        flag[r] = bad
+
+
+def _workers():
+    return min(len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1, 8)
+
+
+def _in_chunks(kernel, n):
+    """Run ``kernel(r0, r1)`` over ``range(n)`` split in one chunk per core (the kernels release the GIL).
+
+    The threads come from a process-wide pool, made on first use (and again in a forked child, whose
+    copy of the parent's pool has no threads).
+    """
+    workers = _workers()
+    if n < _GRID_THREADS_FROM or workers < 2:
+        kernel(0, n)
+        return
+    key = (os.getpid(), workers)
+    if key not in _POOLS:
+        _POOLS[key] = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="geomlab-knn")
+    cuts = np.linspace(0, n, workers + 1).astype(np.int64)
+    for f in [_POOLS[key].submit(kernel, int(a), int(b)) for a, b in zip(cuts[:-1], cuts[1:])]:
+        f.result()
+
+
+def _grid_self_knn(P, k, *, strict):
+    """The k-NN of every point of ``P`` (n, 3) by the compiled grid search, in the grid's cell order.
+
+    Returns ``(order, idx, dist2, flag)``: row ``r`` of ``idx`` (n, k) is the neighbourhood of
+    ``P[order[r]]`` as indices into ``P[order]``, ascending by distance, ``dist2`` (n, k) its squared
+    distances (only if ``strict``, else (0, k)), ``flag`` (n,) the rows to redo by the kd-tree.  None
+    without numba, outside 3D, and when the cloud is too uneven for a uniform grid.
+    """
+    if P.shape[1] != 3 or not _numba_available():
+        return None
+    n = len(P)
+    lo = P.min(axis=0)
+    ext = P.max(axis=0) - lo
+    if not np.isfinite(ext).all() or ext.max() == 0.0:
+        return None
+    e = np.maximum(ext, ext.max() * 1e-3)
+    h = float((np.prod(e) / n * k) ** (1.0 / 3.0))
+    key = np.empty(n, dtype=np.int64)
+    for attempt in range(2):                       # the second pass adapts h to the occupancy
+        for _ in range(64):                        # at most 4 n + 64 cells
+            dims = np.floor(ext / h).astype(np.int64) + 1
+            if float(np.prod(dims.astype(np.float64))) <= 4 * n + 64:
+                break
+            h *= 1.25
+        else:
+            return None
+        counts = np.zeros(int(np.prod(dims)), dtype=np.int64)
+        _compiled(_grid_bin)(P, lo, h, dims, key, counts)
+        if attempt == 0:
+            occupancy = n / np.count_nonzero(counts)          # a surface: occupancy ~ h^2
+            h *= float(np.sqrt(_GRID_OCCUPANCY / occupancy))
+    if float(counts @ counts) > 64.0 * k * n:      # points scanned per cell visit, on average: too uneven
+        return None
+    slack = 1e-12 * float(np.abs(lo).max() + ext.max())
+    start = np.zeros(len(counts) + 1, dtype=np.int64)
+    np.cumsum(counts, out=start[1:])
+    order = np.empty(n, dtype=np.int64)
+    _compiled(_grid_sort)(key, start, order)
+    Q = P[order]
+    idx = np.empty((n, k), dtype=np.int64)
+    dist2 = np.empty((n if strict else 0, k))
+    flag = np.zeros(n, dtype=np.bool_)
+    search = _compiled(_grid_knn)
+    _in_chunks(lambda r0, r1: search(Q, lo, h, dims, start, r0, r1, k, _GRID_TIE, _GRID_MAX_CELLS, slack,
+                                     strict, idx, dist2, flag), n)
+    return order, idx, dist2, flag
 
 
 # ----------------------------------------------------------------------------- implicit

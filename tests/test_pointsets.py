@@ -190,3 +190,117 @@ def test_knn_of_the_point_set_itself_matches_the_plain_tree_query():
             d, i = S.knn(X, k)
             d0, i0 = cKDTree(X).query(X, k=[*range(1, k + 1)])
             assert np.array_equal(d, d0) and np.array_equal(i, i0)
+
+
+# ----------------------------------------------------------------------------- self-queries by the grid
+# In 3D with numba, NeighborSearch answers self-queries by a compiled grid search that certifies every
+# neighbour set by the gap to the (k+1)-th neighbour and hands uncertified rows (ties, far outliers) and
+# too uneven clouds to the kd-tree, so the neighbour *sets* must equal cKDTree's, integer for integer
+# (and knn's rows, which also leave internal ties to the tree, the tree's rows exactly).  Without numba
+# the same tests check the kd-tree path.
+
+def _knn_clouds():
+    rng = np.random.default_rng(11)
+    g = np.stack(np.meshgrid(np.arange(25.0), np.arange(25.0), indexing="ij"), -1).reshape(-1, 2)
+    V = meshgen.icosphere(3)[0]
+    return {
+        "scan": meshgen.scan_points(6000, seed=3)[0],
+        "box": rng.random((3000, 3)),
+        "plane grid (ties)": np.c_[g, np.zeros(len(g))],
+        "curved grid (ties)": np.c_[g, 0.01 * (g ** 2).sum(axis=1)],
+        "cube grid (ties)": np.stack(np.meshgrid(*[np.arange(9.0)] * 3, indexing="ij"), -1).reshape(-1, 3),
+        "duplicates": np.concatenate([V, V[:30], np.repeat(V[:1], 15, axis=0)]),
+        "far outlier": np.concatenate([rng.random((3000, 3)) * [1, 1, 0.01], [[1e6, 0, 0]]]),
+        "two far clusters": np.concatenate([rng.normal(size=(1000, 3)) * 1e-3, 1e3 + rng.normal(size=(1000, 3))]),
+        "large offset": 1e8 + rng.random((2000, 3)),
+        "near a line": np.c_[np.linspace(0, 1, 300), 1e-6 * rng.standard_normal((300, 2))],
+    }
+
+
+KNN_CLOUDS = _knn_clouds()
+needs_numba = pytest.mark.skipif(not ps._numba_available(), reason="the grid search needs numba")
+
+
+@pytest.mark.parametrize("name", list(KNN_CLOUDS))
+@pytest.mark.parametrize("k", [3, 16])
+def test_self_knn_neighbour_sets_are_the_kd_trees(name, k):
+    from scipy.spatial import cKDTree
+    X = KNN_CLOUDS[name]
+    order, idx = ps.NeighborSearch(X).self_knn(k)
+    assert idx.shape == (len(X), k) and idx.dtype == order.dtype == np.int64
+    np.testing.assert_array_equal(np.sort(order), np.arange(len(X)))             # a permutation
+    mine = np.sort(order[idx], axis=1)                                           # input indices
+    _, ref = cKDTree(X).query(X[order], k=[*range(1, k + 1)])
+    assert np.array_equal(mine, np.sort(ref, axis=1))
+    d = np.linalg.norm(X[order][idx] - X[order][:, None], axis=2)
+    assert (np.diff(d, axis=1) >= 0).all()                                       # rows sorted by distance
+
+
+@pytest.mark.parametrize("name", list(KNN_CLOUDS))
+@pytest.mark.parametrize("k", [1, 3, 16])
+def test_knn_self_query_by_the_grid_is_the_kd_trees_row_for_row(monkeypatch, name, k):
+    from scipy.spatial import cKDTree
+    monkeypatch.setattr(ps, "_GRID_KNN_FROM", 0)                                 # the grid for small clouds too
+    X = KNN_CLOUDS[name]
+    S = ps.NeighborSearch(X)
+    d, i = S.knn(X, k)
+    d0, i0 = cKDTree(X).query(X, k=[*range(1, k + 1)])
+    assert d.dtype == np.float64 and i.dtype == np.int64
+    assert np.array_equal(i, i0) and np.array_equal(d, d0)                       # same bits
+
+
+@needs_numba
+def test_grid_search_answers_most_rows_and_builds_no_tree():
+    """On a scan every row is certified by the grid: the kd-tree is never built (it is lazy)."""
+    X = KNN_CLOUDS["scan"]
+    order, idx, dist2, flag = ps._grid_self_knn(X, 16, strict=True)
+    assert not flag.any()
+    np.testing.assert_allclose(np.sqrt(dist2), np.linalg.norm(X[order][idx] - X[order][:, None], axis=2),
+                               rtol=1e-15, atol=0)
+    S = ps.NeighborSearch(X)
+    S.self_knn(16)
+    S.knn(X, 16)
+    assert "tree" not in vars(S)
+    assert sorted(S.order.tolist()) == list(range(len(X))) and "tree" in vars(S)   # .order builds it
+
+
+@needs_numba
+def test_grid_flags_ties_for_the_tree():
+    """The plane grid is all ties: (nearly) every row goes to the tree, more of them for knn (strict)."""
+    X = KNN_CLOUDS["plane grid (ties)"]
+    loose = ps._grid_self_knn(X, 16, strict=False)[3]
+    strict = ps._grid_self_knn(X, 16, strict=True)[3]
+    assert strict.all() and loose.sum() > 0.9 * len(X) and not (loose & ~strict).any()
+
+
+def test_self_knn_covers_every_row_when_k_is_n(monkeypatch):
+    X = np.random.default_rng(2).random((16, 3))
+    order, idx = ps.NeighborSearch(X).self_knn(16)
+    assert (np.sort(idx, axis=1) == np.arange(16)).all()
+    monkeypatch.setattr(ps, "_GRID_KNN_FROM", 0)
+    d, i = ps.NeighborSearch(X).knn(X, 16)
+    assert (np.sort(i, axis=1) == np.arange(16)).all() and (np.diff(d, axis=1) >= 0).all()
+
+
+@needs_numba
+def test_uneven_cloud_goes_to_the_kd_tree():
+    rng = np.random.default_rng(5)
+    X = np.concatenate([rng.normal(size=(5000, 3)) * 1e-6, [[1e3, 1e3, 1e3]]])    # one cell holds nearly all
+    assert ps._grid_self_knn(X, 8, strict=False) is None
+    assert ps._grid_self_knn(np.zeros((10, 3)), 4, strict=False) is None        # all points equal
+    assert ps._grid_self_knn(X[:, :2], 8, strict=False) is None                 # 2D: the tree
+    order, idx = ps.NeighborSearch(X).self_knn(8)
+    np.testing.assert_array_equal(order, ps.NeighborSearch(X).order)             # the tree's order
+
+
+@needs_numba
+def test_threaded_grid_search_gives_the_same_bits(monkeypatch):
+    X = meshgen.scan_points(30000)[0]
+    monkeypatch.setattr(ps, "_GRID_THREADS_FROM", 1000)
+    order, idx = ps.NeighborSearch(X).self_knn(16)
+    d, i = ps.NeighborSearch(X).knn(X, 16)
+    monkeypatch.setattr(ps, "_GRID_THREADS_FROM", 10 ** 9)                        # one thread
+    order1, idx1 = ps.NeighborSearch(X).self_knn(16)
+    d1, i1 = ps.NeighborSearch(X).knn(X, 16)
+    assert np.array_equal(order, order1) and np.array_equal(idx, idx1)
+    assert np.array_equal(d, d1) and np.array_equal(i, i1)
