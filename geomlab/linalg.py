@@ -21,15 +21,13 @@ returning a wrong answer):
 """
 from __future__ import annotations
 
-import os
-from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from ._validate import as_choice, as_nonnegative_int, as_positive
-from .accel import compiled, numba_available
+from .accel import compiled, cores, numba_available, thread_pool
 from .sparse_ldl import NotPositiveDefinite, SymbolicLDL, canonical_csr, ldl_factorize
 
 __all__ = ["SPDSolver", "cholesky_analysis", "spd_solvers"]
@@ -330,29 +328,19 @@ def spd_solvers(matrices, *, analyses=None, threads: int | None = None) -> list:
     The compiled factorization releases the GIL, so on a machine with several cores the
     heat method's two or three matrices are factorized at the same time; each solver is the
     one that would be built alone (bit for bit).  ``threads`` defaults to
-    ``min(len(matrices), os.cpu_count())``; 1 builds them one after the other.
+    ``min(len(matrices), geomlab.accel.cores())``; 1 builds them one after the other.
     """
     matrices = list(matrices)
     analyses = [None] * len(matrices) if analyses is None else list(analyses)
     if len(analyses) != len(matrices):
         raise ValueError(f"analyses: expected one per matrix ({len(matrices)}), got {len(analyses)}")
-    workers = min(len(matrices), os.cpu_count() or 1) if threads is None else \
+    workers = min(len(matrices), cores()) if threads is None else \
         as_nonnegative_int(threads, name="threads", minimum=1)
     if workers <= 1 or len(matrices) <= 1:
         return [SPDSolver(A, analysis=a) for A, a in zip(matrices, analyses)]
     # the first matrix in this thread, the others in the shared pool (threads are started once)
-    futures = [_pool(workers - 1).submit(SPDSolver, A, analysis=a) for A, a in zip(matrices[1:], analyses[1:])]
+    futures = [thread_pool(workers - 1).submit(SPDSolver, A, analysis=a) for A, a in zip(matrices[1:], analyses[1:])]
     first = SPDSolver(matrices[0], analysis=analyses[0])
     return [first] + [f.result() for f in futures]
 
 
-_POOLS: dict = {}
-
-
-def _pool(workers):
-    """A process-wide thread pool of ``workers`` threads, made on first use (and again in a forked
-    child, whose copy of the parent's pool has no threads)."""
-    key = (os.getpid(), workers)
-    if key not in _POOLS:
-        _POOLS[key] = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="geomlab-factorize")
-    return _POOLS[key]

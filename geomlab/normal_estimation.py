@@ -23,15 +23,13 @@ surfaces", IEEE Visualization 2002 (surface variation).
 """
 from __future__ import annotations
 
-import os
-from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 import scipy.sparse as sp
 from scipy.sparse import csgraph
 
 from ._validate import as_index, as_nonnegative_int, as_points, as_positive
-from .accel import compiled as _compiled, numba_available as _numba_available
+from .accel import compiled as _compiled, in_chunks as _in_chunks, numba_available as _numba_available
 from .pointsets import NeighborSearch
 
 __all__ = ["fit_plane", "scatter_matrices", "pca_normals", "orient_normals", "orient_towards"]
@@ -100,18 +98,6 @@ def _neighbourhoods(P, k, radius):
 
 
 _THREADS_FROM = 20000        # points from which the PCA pass runs on all cores
-
-
-def _in_chunks(kernel, n):
-    """Run ``kernel(r0, r1)`` over ``range(n)`` split in one chunk per core (the kernels release the GIL)."""
-    workers = min(len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1, 8)
-    if n < _THREADS_FROM or workers < 2:
-        kernel(0, n)
-        return
-    cuts = np.linspace(0, n, workers + 1).astype(np.int64)
-    with ThreadPoolExecutor(max_workers=workers) as pool:
-        for f in [pool.submit(kernel, int(a), int(b)) for a, b in zip(cuts[:-1], cuts[1:])]:
-            f.result()
 
 
 def _check_counts(order, counts, d):
@@ -294,7 +280,8 @@ def pca_normals(P, *, k: int | None = 12, radius: float | None = None):
         Nr, vr = np.empty((len(P), 3)), np.empty(len(P))
         cnt = np.full(len(P), idx.shape[1], dtype=np.int64) if counts is None else counts.astype(np.int64)
         Q, idx, kernel = P[order], np.ascontiguousarray(idx, dtype=np.int64), _compiled(_pca_kernel)
-        _in_chunks(lambda r0, r1: kernel(Q, idx[r0:r1], cnt[r0:r1], Nr[r0:r1], vr[r0:r1]), len(P))
+        _in_chunks(lambda r0, r1: kernel(Q, idx[r0:r1], cnt[r0:r1], Nr[r0:r1], vr[r0:r1]), len(P),
+                   min_size=_THREADS_FROM)
         N[order], variation[order] = Nr, vr
         return N, variation
     _, _, S = _scatter(P, k, radius, nb)

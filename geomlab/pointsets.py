@@ -25,14 +25,12 @@ References
 """
 from __future__ import annotations
 
-import os
-from concurrent.futures import ThreadPoolExecutor
 from functools import cached_property
 
 import numpy as np
 
 from ._validate import as_choice, as_nonnegative_int, as_points, as_positive, check_mesh
-from .accel import compiled as _compiled, numba_available as _numba_available
+from .accel import compiled as _compiled, in_chunks as _in_chunks, numba_available as _numba_available
 
 __all__ = ["NeighborSearch", "knn", "ball", "distance_to_implicit", "project_to_implicit",
            "closest_point_triangles", "distance_to_mesh", "MeshDistance"]
@@ -273,7 +271,6 @@ _GRID_TIE = 1e-10            # relative gap between the k-th and (k+1)-th square
 _GRID_MAX_CELLS = 4096       # cells one query may visit before it is left to the kd-tree
 _GRID_THREADS_FROM = 20000   # points from which the search runs on all cores
 _GRID_KNN_FROM = 5000        # knn: smaller clouds go to the tree (as fast; numba is not loaded for them)
-_POOLS = {}
 
 
 def _grid_bin(P, lo, h, dims, key, counts):
@@ -384,28 +381,6 @@ def _grid_knn(Q, lo, h, dims, start, r0, r1, k, tie, max_cells, slack, strict, i
         flag[r] = bad
 
 
-def _workers():
-    return min(len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1, 8)
-
-
-def _in_chunks(kernel, n):
-    """Run ``kernel(r0, r1)`` over ``range(n)`` split in one chunk per core (the kernels release the GIL).
-
-    The threads come from a process-wide pool, made on first use (and again in a forked child, whose
-    copy of the parent's pool has no threads).
-    """
-    workers = _workers()
-    if n < _GRID_THREADS_FROM or workers < 2:
-        kernel(0, n)
-        return
-    key = (os.getpid(), workers)
-    if key not in _POOLS:
-        _POOLS[key] = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="geomlab-knn")
-    cuts = np.linspace(0, n, workers + 1).astype(np.int64)
-    for f in [_POOLS[key].submit(kernel, int(a), int(b)) for a, b in zip(cuts[:-1], cuts[1:])]:
-        f.result()
-
-
 def _grid_self_knn(P, k, *, strict):
     """The k-NN of every point of ``P`` (n, 3) by the compiled grid search, in the grid's cell order.
 
@@ -450,7 +425,7 @@ def _grid_self_knn(P, k, *, strict):
     flag = np.zeros(n, dtype=np.bool_)
     search = _compiled(_grid_knn)
     _in_chunks(lambda r0, r1: search(Q, lo, h, dims, start, r0, r1, k, _GRID_TIE, _GRID_MAX_CELLS, slack,
-                                     strict, idx, dist2, flag), n)
+                                     strict, idx, dist2, flag), n, min_size=_GRID_THREADS_FROM)
     return order, idx, dist2, flag
 
 
