@@ -130,8 +130,7 @@ def as_points(P, *, name: str = "P", dim: int | None = None, min_count: int = 1,
                              "expected finite coordinates")
         _check_magnitude(max(-lo, hi), name, "coordinates")
         if hi > lo:                                            # the largest extent along one axis
-            cols = [A[:, k] for k in range(A.shape[1])] if A.shape[1] <= 8 else list(A.T)
-            extent = max(float(c.max() - c.min()) for c in cols)
+            extent = max(float(c.max() - c.min()) for c in A.T)      # column by column
             if 0.0 < extent < MIN_EXTENT:
                 raise ValueError(f"{name}: points spanning only {extent:.3g} underflow when squared; expected an "
                                  f"extent >= {MIN_EXTENT:g} (or identical points) -- rescale the input")

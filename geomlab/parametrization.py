@@ -501,11 +501,6 @@ def harmonic(V, F, *, boundary="circle", spacing: str = "chord") -> np.ndarray:
 
 # ----------------------------------------------------------------------------- free boundary (conformal)
 
-def _boundary_halfedges(F):
-    from .mesh import directed_boundary as _directed_boundary
-    return _directed_boundary(F)
-
-
 def conformal_energy_matrix(V, F) -> sp.csr_matrix:
     r"""Matrix ``Q`` (2n, 2n) of the discrete conformal energy :math:`E_C = E_D - A` (§11.5).
 
